@@ -1,0 +1,1 @@
+# Golden comparisons and command-line tests (see tests/README.md).
