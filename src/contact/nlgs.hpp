@@ -1,0 +1,41 @@
+#pragma once
+// Nonlinear Gauss-Seidel for hard disks (Moreau-Jean Contact Dynamics).
+//
+// For each contact the local problem is solved exactly: for disks the 2x2
+// Delassus block is diagonal (W_nt = 0), so Signorini with gap anticipation
+// fixes P_n, then Coulomb clamps P_t to [-mu P_n, mu P_n]:
+//   u_n = (v_j - v_i).n + bias_n,        P_n <- max(0, P_n - u_n / W_nn)
+//   u_t = (v_j - v_i).t - w_i r_i - w_j r_j + bias_t,
+//                                        P_t <- clamp(P_t - u_t / W_tt, +-mu P_n)
+// Convergence is relative, so the solver is invariant under a rescaling of
+// all velocities and impulses (the hard-sphere invariance): it stops when
+// sum |dP| <= tol * sum |P| over one sweep, and it reports the sweeps used and
+// whether it hit the cap. mu = 0 is a separate instantiation with no
+// tangential impulse and no rotation.
+#include "contact/contact_set.hpp"
+#include "core/grains.hpp"
+
+namespace cdrheo {
+
+struct SolverParams {
+  double tol = 1e-4;     // relative impulse change per sweep
+  int max_sweeps = 2000;
+  double mu = 0.0;       // Coulomb friction coefficient
+};
+
+struct SolveResult {
+  int sweeps = 0;
+  bool converged = true;
+  double residual = 0.0;  // sum|dP| / sum|P| of the last sweep
+};
+
+// Sets 1/W_nn (and 1/W_tt when friction is on) from the grains' masses.
+void prepare_delassus(ContactSet& c, const Grains& g, bool friction);
+
+// Applies the stored impulses to the velocities (warm start).
+void apply_impulses(const ContactSet& c, Grains& g, bool friction);
+
+// Runs sweeps until converged or the cap; velocities and impulses updated in place.
+SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p);
+
+}  // namespace cdrheo

@@ -1,0 +1,161 @@
+#include "scene/packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "contact/contact_set.hpp"
+#include "contact/nlgs.hpp"
+#include "contact/verlet_list.hpp"
+#include "core/error.hpp"
+#include "core/rng.hpp"
+
+namespace cdrheo {
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Random sequential insertion with a coarse grid of already placed grains.
+void insert_randomly(Grains& g, const LeesEdwardsCell& cell, Rng& rng) {
+  const double L = cell.L();
+  const double rmax = *std::max_element(g.r.begin(), g.r.end());
+  const int nc = std::max(1, static_cast<int>(L / (2 * rmax)));
+  const double cs = L / nc;
+  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nc) * nc);
+  auto cell_of = [&](double v) { return std::clamp(static_cast<int>((v + L / 2) / cs), 0, nc - 1); };
+  const long max_tries = 100000;
+  for (std::uint32_t k = 0; k < g.size(); ++k) {
+    bool placed = false;
+    for (long t = 0; t < max_tries && !placed; ++t) {
+      const double x = rng.uniform(-L / 2, L / 2), y = rng.uniform(-L / 2, L / 2);
+      const int cx = cell_of(x), cy = cell_of(y);
+      bool ok = true;
+      for (int dy = -1; dy <= 1 && ok; ++dy)
+        for (int dx = -1; dx <= 1 && ok; ++dx) {
+          const int col = ((cx + dx) % nc + nc) % nc, row = ((cy + dy) % nc + nc) % nc;
+          for (std::uint32_t o : grid[row * nc + col]) {
+            const Separation s = cell.separation(x, y, g.x[o], g.y[o]);
+            const double rr = g.r[k] + g.r[o];
+            if (s.dx * s.dx + s.dy * s.dy < rr * rr) { ok = false; break; }
+          }
+        }
+      if (nc < 3) {  // tiny cells: the 3x3 stencil may repeat cells; check all
+        for (std::uint32_t o = 0; o < k && ok; ++o) {
+          const Separation s = cell.separation(x, y, g.x[o], g.y[o]);
+          const double rr = g.r[k] + g.r[o];
+          ok = s.dx * s.dx + s.dy * s.dy >= rr * rr;
+        }
+      }
+      if (ok) {
+        g.x[k] = x;
+        g.y[k] = y;
+        grid[cy * nc + cx].push_back(k);
+        placed = true;
+      }
+    }
+    if (!placed) throw Error("random insertion failed at grain " + std::to_string(k));
+  }
+}
+
+// One projection: find displacements (as velocities with dt = 1) that close
+// every overlap, g + u_n >= 0, weighted by the masses; apply them.
+SolveResult project(Grains& g, const LeesEdwardsCell& cell, VerletList& verlet, ContactSet& c) {
+  verlet.build(g, cell);
+  const auto& pairs = verlet.pairs();
+  c.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto a = static_cast<std::uint32_t>(pairs[k] >> 32);
+    const auto b = static_cast<std::uint32_t>(pairs[k] & 0xffffffffu);
+    c.i[k] = a;
+    c.j[k] = b;
+    const Separation s = cell.separation(g.x[a], g.y[a], g.x[b], g.y[b]);
+    const double d = std::sqrt(s.dx * s.dx + s.dy * s.dy);
+    c.nx[k] = s.dx / d;
+    c.ny[k] = s.dy / d;
+    c.dist[k] = d;
+    c.gap[k] = d - g.r[a] - g.r[b];
+    c.bias_n[k] = c.gap[k];
+    c.pn[k] = 0.0;
+  }
+  prepare_delassus(c, g, false);
+  std::fill(g.vx.begin(), g.vx.end(), 0.0);
+  std::fill(g.vy.begin(), g.vy.end(), 0.0);
+  SolverParams sp;
+  sp.tol = 1e-8;
+  sp.max_sweeps = 20000;
+  const SolveResult res = nlgs_solve(c, g, sp);
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    g.x[k] += g.vx[k];
+    g.y[k] += g.vy[k];
+    cell.wrap(g.x[k], g.y[k]);
+  }
+  std::fill(g.vx.begin(), g.vx.end(), 0.0);
+  std::fill(g.vy.begin(), g.vy.end(), 0.0);
+  return res;
+}
+
+}  // namespace
+
+double max_overlap(const Grains& g, const LeesEdwardsCell& cell) {
+  VerletList v(0.0);
+  v.build(g, cell);
+  double worst = 0.0;
+  for (std::uint64_t p : v.pairs()) {
+    const auto a = static_cast<std::uint32_t>(p >> 32), b = static_cast<std::uint32_t>(p & 0xffffffffu);
+    const Separation s = cell.separation(g.x[a], g.y[a], g.x[b], g.y[b]);
+    worst = std::max(worst, g.r[a] + g.r[b] - std::sqrt(s.dx * s.dx + s.dy * s.dy));
+  }
+  return worst;
+}
+
+Packing make_packing(std::size_t n, double nu, const Material& mat, std::uint64_t seed,
+                     const PackingOptions& opt) {
+  if (n < 1) throw Error("number of grains must be at least 1");
+  if (!(nu > 0 && nu < 0.9)) throw Error("packing fraction " + fmt(nu) + " is outside (0, 0.9)");
+  Rng rng(seed);
+  Grains g = make_grains(n, mat, rng);
+  const std::vector<double> r_final = g.r;
+  const double L = std::sqrt(total_disk_area(g) / nu);
+  Packing out{Grains{}, LeesEdwardsCell(L), 0};
+  const LeesEdwardsCell& cell = out.cell;
+
+  const double nu0 = std::min(nu, opt.insert_fraction);
+  auto scale_radii = [&](double nu_now) {
+    const double s = std::sqrt(nu_now / nu);
+    for (std::size_t k = 0; k < n; ++k) g.r[k] = s * r_final[k];
+    set_mass_and_inertia(g);
+  };
+  scale_radii(nu0);
+  insert_randomly(g, cell, rng);
+
+  VerletList verlet(0.05 * mat.mean_diameter());
+  ContactSet c;
+  const double tol = opt.overlap_tol * mat.mean_diameter();
+  double nu_now = nu0;
+  while (true) {
+    int it = 0;
+    double ov = max_overlap(g, cell);
+    while (ov > tol) {
+      if (++it > opt.max_projections)
+        throw Error("cannot reach packing fraction " + fmt(nu) + ": overlaps of " + fmt(ov / mat.mean_diameter()) +
+                    " <D> remain at nu = " + fmt(nu_now) + " after " + std::to_string(opt.max_projections) +
+                    " projections (random close packing is near 0.84 for this polydispersity)");
+      project(g, cell, verlet, c);
+      ++out.projections;
+      ov = max_overlap(g, cell);
+    }
+    if (nu_now >= nu) break;
+    nu_now = std::min(nu, nu_now + opt.growth_step);
+    scale_radii(nu_now);
+  }
+  out.grains = std::move(g);
+  return out;
+}
+
+}  // namespace cdrheo

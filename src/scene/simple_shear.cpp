@@ -1,0 +1,164 @@
+#include "scene/simple_shear.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/material.hpp"
+
+namespace cdrheo {
+
+SimpleShear::SimpleShear(const ShearParams& p, Grains grains, LeesEdwardsCell cell)
+    : p_(p), g_(std::move(grains)), cell_(cell), verlet_(p.skin) {
+  if (!(p_.gamma_dot > 0) || !std::isfinite(p_.gamma_dot)) throw Error("gamma_dot must be positive and finite");
+  if (!(p_.dstrain > 0) || !std::isfinite(p_.dstrain)) throw Error("strain step dt*gamma_dot must be positive");
+  if (!(p_.mu >= 0)) throw Error("friction coefficient mu must be >= 0");
+  if (!(p_.tol > 0)) throw Error("solver tolerance must be positive");
+  if (p_.max_sweeps < 1) throw Error("sweep cap must be at least 1");
+  dt_ = p_.dstrain / p_.gamma_dot;
+  solver_.tol = p_.tol;
+  solver_.max_sweeps = p_.max_sweeps;
+  solver_.mu = p_.mu;
+  if (!frictional()) std::fill(g_.w.begin(), g_.w.end(), 0.0);
+}
+
+double SimpleShear::packing_fraction() const { return total_disk_area(g_) / cell_.area(); }
+
+void SimpleShear::step() {
+  last_ = StepReport{};
+  if (want_stress_) kin_ = kinetic_stress(g_, cell_.area());
+  if (want_energy_) last_.sllod_work = 0.0;
+  update_contacts();
+  free_flight();
+  if (want_energy_) contact_velocities(un_free_, ut_free_);
+  apply_impulses(c_, g_, frictional());  // warm start
+  solve();
+  if (want_energy_) energy_ledger();
+  if (want_stress_) con_ = contact_stress(c_, dt_, cell_.area(), frictional());
+  integrate();
+  ++steps_;
+}
+
+void SimpleShear::update_contacts() {
+  if (verlet_.needs_rebuild()) rebuild_contacts();
+  contact_geometry();
+}
+
+// New pair list; impulses of pairs that persist carry over (warm start).
+void SimpleShear::rebuild_contacts() {
+  verlet_.build(g_, cell_);
+  const auto& pairs = verlet_.pairs();
+  ContactSet fresh;
+  fresh.resize(pairs.size());
+  std::size_t old = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    fresh.i[k] = static_cast<std::uint32_t>(pairs[k] >> 32);
+    fresh.j[k] = static_cast<std::uint32_t>(pairs[k] & 0xffffffffu);
+    fresh.pn[k] = fresh.pt[k] = 0.0;
+    const std::uint64_t key = pairs[k];
+    while (old < c_.size() && ((static_cast<std::uint64_t>(c_.i[old]) << 32) | c_.j[old]) < key) ++old;
+    if (old < c_.size() && ((static_cast<std::uint64_t>(c_.i[old]) << 32) | c_.j[old]) == key) {
+      fresh.pn[k] = c_.pn[old];
+      fresh.pt[k] = c_.pt[old];
+    }
+  }
+  c_ = std::move(fresh);
+  prepare_delassus(c_, g_, frictional());
+}
+
+void SimpleShear::contact_geometry() {
+  const double gd = p_.gamma_dot;
+  const double inv_dt = 1.0 / dt_;
+  const bool fr = frictional();
+  double min_gap = 0.0;
+  std::size_t active = 0;
+  for (std::size_t k = 0; k < c_.size(); ++k) {
+    const auto a = c_.i[k], b = c_.j[k];
+    const Separation s = cell_.separation(g_.x[a], g_.y[a], g_.x[b], g_.y[b]);
+    const double d = std::sqrt(s.dx * s.dx + s.dy * s.dy);
+    const double nx = s.dx / d, ny = s.dy / d;
+    const double gap = d - g_.r[a] - g_.r[b];
+    c_.nx[k] = nx;
+    c_.ny[k] = ny;
+    c_.dist[k] = d;
+    c_.gap[k] = gap;
+    c_.dy[k] = s.dy;
+    // Relative affine velocity of j's image: gamma_dot * dy * x_hat; the
+    // streaming rotation -gamma_dot/2 of both disks adds gamma_dot (r_i+r_j)/2 along t.
+    c_.bias_n[k] = gap * inv_dt + gd * s.dy * nx;
+    if (fr) c_.bias_t[k] = -gd * s.dy * ny + 0.5 * gd * (g_.r[a] + g_.r[b]);
+    min_gap = std::min(min_gap, gap);
+    active += c_.pn[k] > 0;
+  }
+  last_.min_gap = min_gap;
+  last_.contacts = c_.size();
+  last_.active = active;
+}
+
+void SimpleShear::free_flight() {
+  const double h = p_.dstrain;
+  if (want_energy_) {
+    double e = 0.0;
+    for (std::size_t k = 0; k < g_.size(); ++k) {
+      const double vx = g_.vx[k], vy = g_.vy[k];
+      const double vx_new = vx - h * vy;
+      e += 0.5 * g_.m[k] * (vx_new * vx_new - vx * vx);
+    }
+    last_.sllod_work = e;
+  }
+  for (std::size_t k = 0; k < g_.size(); ++k) g_.vx[k] -= h * g_.vy[k];
+}
+
+void SimpleShear::solve() {
+  const SolveResult r = nlgs_solve(c_, g_, solver_);
+  last_.sweeps = r.sweeps;
+  last_.converged = r.converged;
+  last_.residual = r.residual;
+}
+
+void SimpleShear::integrate() {
+  const double h = p_.dstrain;
+  for (std::size_t k = 0; k < g_.size(); ++k) {
+    g_.x[k] += dt_ * g_.vx[k] + h * g_.y[k];
+    g_.y[k] += dt_ * g_.vy[k];
+  }
+  cell_.shear_by(h);
+  for (std::size_t k = 0; k < g_.size(); ++k) cell_.wrap(g_.x[k], g_.y[k]);
+  verlet_.note_step(g_, dt_, h);
+}
+
+// Relative velocities at each contact, affine and streaming parts included.
+void SimpleShear::contact_velocities(std::vector<double>& un, std::vector<double>& ut) const {
+  un.resize(c_.size());
+  ut.resize(c_.size());
+  const double gd = p_.gamma_dot;
+  for (std::size_t k = 0; k < c_.size(); ++k) {
+    const auto a = c_.i[k], b = c_.j[k];
+    const double nx = c_.nx[k], ny = c_.ny[k];
+    const double dvx = g_.vx[b] - g_.vx[a], dvy = g_.vy[b] - g_.vy[a];
+    un[k] = dvx * nx + dvy * ny + gd * c_.dy[k] * nx;
+    ut[k] = frictional() ? -dvx * ny + dvy * nx - g_.w[a] * g_.r[a] - g_.w[b] * g_.r[b] + c_.bias_t[k] : 0.0;
+  }
+}
+
+// dKE over the impulse phase = sum P.(w_free + w_end)/2 with w the peculiar
+// relative velocity; splitting u = w + affine gives the two terms below.
+void SimpleShear::energy_ledger() {
+  contact_velocities(un_end_, ut_end_);
+  const bool fr = frictional();
+  const double gd = p_.gamma_dot;
+  double diss = 0.0, aff = 0.0;
+  for (std::size_t k = 0; k < c_.size(); ++k) {
+    const double an = gd * c_.dy[k] * c_.nx[k];
+    diss -= c_.pn[k] * 0.5 * (un_free_[k] + un_end_[k]);
+    aff -= c_.pn[k] * an;
+    if (fr) {
+      diss -= c_.pt[k] * 0.5 * (ut_free_[k] + ut_end_[k]);
+      aff -= c_.pt[k] * c_.bias_t[k];
+    }
+  }
+  last_.dissipated = diss;
+  last_.affine_work = aff;
+}
+
+}  // namespace cdrheo

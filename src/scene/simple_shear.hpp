@@ -1,0 +1,103 @@
+#pragma once
+// Simple shear in a Lees-Edwards cell with SLLOD dynamics, integrated by
+// Contact Dynamics. One step, as named stages (Box2D style):
+//   1. update_contacts   Verlet list (rebuilt when needed), contact geometry,
+//                        local Delassus blocks, biases (gap/dt + affine flow)
+//   2. free_flight       SLLOD term dv~_x = -gamma_dot v~_y dt, exact for a
+//                        free flight (no gravity in the shear cell)
+//   3. warm_start        apply last step's impulses of persisting contacts
+//   4. solve             NLGS to the relative tolerance, sweeps counted
+//   5. integrate         x += dt (v~ + gamma_dot y x_hat), wrap, offset
+//   6. observe           only what was asked for (stress, energy ledger)
+// The time step is given as a strain increment h = dt * gamma_dot, so that
+// changing gamma_dot changes nothing dimensionless; for gamma_dot a power of
+// two the run is bit-identical after scaling (tests/unit/test_invariance.cpp).
+#include <cstdint>
+
+#include "contact/contact_set.hpp"
+#include "contact/nlgs.hpp"
+#include "contact/verlet_list.hpp"
+#include "core/grains.hpp"
+#include "core/lees_edwards.hpp"
+#include "measure/mechanics.hpp"
+
+namespace cdrheo {
+
+struct ShearParams {
+  double gamma_dot = 1.0;
+  double dstrain = 1e-3;     // h = dt * gamma_dot
+  double mu = 0.0;
+  double tol = 1e-4;         // NLGS relative tolerance
+  int max_sweeps = 2000;
+  double skin = 0.14;        // Verlet skin, length units (0.1 <D>)
+};
+
+// What one step did, for diagnostics and the energy ledger.
+struct StepReport {
+  int sweeps = 0;
+  bool converged = true;
+  double residual = 0.0;
+  double min_gap = 0.0;          // most negative gap at the start of the step
+  std::size_t contacts = 0;      // pairs in the solver
+  std::size_t active = 0;        // with P_n > 0
+  // Energy ledger (only when enabled): kinetic energy change
+  //   dKE = sllod_work + affine_work - dissipated   (exact up to round-off)
+  double sllod_work = 0.0;       // work of the SLLOD term over the step
+  double affine_work = 0.0;      // work of impulses against the affine flow
+  double dissipated = 0.0;       // -sum P.(u_free + u_end)/2
+};
+
+class SimpleShear {
+ public:
+  SimpleShear(const ShearParams& p, Grains grains, LeesEdwardsCell cell);
+
+  void step();
+
+  // Observers: cheap switches so a driver pays only for what it asks for.
+  void enable_stress(bool on) { want_stress_ = on; }
+  void enable_energy(bool on) { want_energy_ = on; }
+
+  const ShearParams& params() const { return p_; }
+  const Grains& grains() const { return g_; }
+  Grains& grains_mut() { return g_; }
+  const ContactSet& contacts() const { return c_; }
+  const LeesEdwardsCell& cell() const { return cell_; }
+  const VerletList& verlet() const { return verlet_; }
+  const StepReport& last() const { return last_; }
+  bool frictional() const { return p_.mu > 0; }
+
+  double dt() const { return dt_; }
+  std::int64_t steps() const { return steps_; }
+  double strain() const { return static_cast<double>(steps_) * p_.dstrain; }
+  double packing_fraction() const;
+
+  // Stress of the last step: kinetic part at the start-of-step velocities
+  // (the ones the SLLOD work used), contact part from the step's impulses.
+  const Tensor2& kinetic_stress_last() const { return kin_; }
+  const Tensor2& contact_stress_last() const { return con_; }
+
+ private:
+  void update_contacts();
+  void rebuild_contacts();
+  void contact_geometry();
+  void free_flight();
+  void solve();
+  void integrate();
+  void contact_velocities(std::vector<double>& un, std::vector<double>& ut) const;
+  void energy_ledger();
+
+  ShearParams p_;
+  Grains g_;
+  LeesEdwardsCell cell_;
+  VerletList verlet_;
+  ContactSet c_;
+  SolverParams solver_;
+  double dt_;
+  std::int64_t steps_ = 0;
+  bool want_stress_ = false, want_energy_ = false;
+  StepReport last_;
+  Tensor2 kin_, con_;
+  std::vector<double> un_free_, ut_free_, un_end_, ut_end_;
+};
+
+}  // namespace cdrheo
