@@ -1,0 +1,175 @@
+#include "app/shear_point.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "app/progress.hpp"
+#include "core/error.hpp"
+#include "io/table.hpp"
+#include "scene/packing.hpp"
+
+namespace cdrheo::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+struct Invariants {
+  std::vector<double> p_gd2, s_gd2, T_gd2, s_p, gd_sqrtT, T_p, inertial;
+};
+
+Invariants invariants(const ShearSeries& s, double gd, double nu, double mean_d) {
+  Invariants v;
+  const double gd2 = gd * gd, phi = 4.0 * nu / std::numbers::pi;
+  for (std::size_t k = 0; k < s.rows(); ++k) {
+    v.p_gd2.push_back(s.p[k] / gd2);
+    v.s_gd2.push_back(s.sigma[k] / gd2);
+    v.T_gd2.push_back(s.T[k] / gd2);
+    v.s_p.push_back(s.sigma[k] / s.p[k]);
+    v.gd_sqrtT.push_back(gd / std::sqrt(s.T[k]));
+    v.T_p.push_back(s.T[k] / s.p[k]);
+    v.inertial.push_back(gd * mean_d / std::sqrt(s.p[k] / phi));
+  }
+  return v;
+}
+
+void check(const ShearPoint& pt) {
+  if (!(pt.strain > 0) || !std::isfinite(pt.strain)) throw Error("total strain must be positive");
+  if (!(pt.avg_from >= 0 && pt.avg_from < pt.strain))
+    throw Error("averaging window start " + std::to_string(pt.avg_from) + " must lie in [0, strain)");
+  if (pt.sample_every < 1) throw Error("sample interval must be at least one step");
+  if (pt.strain / pt.shear.dstrain > 1e9) throw Error("more than 1e9 steps requested: increase the strain step");
+}
+
+}  // namespace
+
+ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet) {
+  check(pt);
+  ShearPointResult r;
+  r.point = pt;
+  auto t0 = Clock::now();
+  Packing pk = make_packing(pt.n, pt.nu, pt.material, pt.seed);
+  r.packing_seconds = seconds_since(t0);
+  r.L = pk.cell.L();
+
+  t0 = Clock::now();
+  SimpleShear sim(pt.shear, std::move(pk.grains), pk.cell);
+  ShearSampler sampler(sim, pt.sample_every, pt.energy);
+  const auto steps = static_cast<std::int64_t>(std::llround(pt.strain / pt.shear.dstrain));
+  Progress progress(label, pt.strain, quiet);
+  std::int64_t capped = 0;
+  double worst = 0.0;
+  for (std::int64_t k = 0; k < steps; ++k) {
+    sim.step();
+    sampler.after_step();
+    capped += sim.last().converged ? 0 : 1;
+    worst = std::max(worst, -sim.last().min_gap);
+    if ((k & 255) == 0) progress.update(sim.strain());
+  }
+  progress.finish();
+  r.wall_seconds = seconds_since(t0);
+  r.steps = steps;
+  r.capped_fraction = steps ? static_cast<double>(capped) / steps : 0.0;
+  r.max_overlap_over_D = worst / pt.material.mean_diameter();
+  r.series = sampler.series();
+  const ShearSeries& s = r.series;
+  const double gd = pt.shear.gamma_dot;
+  r.alpha = alpha_series(s, gd, pt.nu, pt.material.mean_radius);
+
+  if (pt.energy && s.rows() > 0) {
+    const double dke = s.ke.back() - sampler.initial_ke();
+    const double in = s.e_injected.back(), diss = s.e_dissipated.back(), st = s.e_stress.back();
+    r.energy_closure = (in - diss - dke) / in;
+    r.stress_closure = (st - diss - dke) / st;
+  }
+
+  const Invariants v = invariants(s, gd, pt.nu, pt.material.mean_diameter());
+  auto steady = [&](const std::vector<double>& x) {
+    return measure::block_average(measure::slice_by(s.strain, x, pt.avg_from, pt.strain));
+  };
+  r.steady["p_over_gd2"] = steady(v.p_gd2);
+  r.steady["sigma_over_gd2"] = steady(v.s_gd2);
+  r.steady["T_over_gd2"] = steady(v.T_gd2);
+  r.steady["sigma_over_p"] = steady(v.s_p);
+  r.steady["gd_over_sqrtT"] = steady(v.gd_sqrtT);
+  r.steady["T_over_p"] = steady(v.T_p);
+  r.steady["N1"] = steady(s.n1);
+  r.steady["alpha"] = steady(r.alpha);
+  r.steady["inertial_number"] = steady(v.inertial);
+  r.steady["sweeps"] = steady(s.sweeps_mean);
+  r.final_grains = sim.grains();
+  r.final_cell = sim.cell();
+  return r;
+}
+
+void write_shear_point(io::H5Writer& h5, const std::string& group, const ShearPointResult& r) {
+  const std::string g = group == "/" ? "" : group;
+  const ShearPoint& pt = r.point;
+  const std::string par = g + "/params";
+  h5.attr(par, "N", static_cast<std::int64_t>(pt.n));
+  h5.attr(par, "nu", pt.nu);
+  h5.attr(par, "mu", pt.shear.mu);
+  h5.attr(par, "gamma_dot", pt.shear.gamma_dot);
+  h5.attr(par, "dstrain", pt.shear.dstrain);
+  h5.attr(par, "dt", pt.shear.dstrain / pt.shear.gamma_dot);
+  h5.attr(par, "tol", pt.shear.tol);
+  h5.attr(par, "max_sweeps", static_cast<std::int64_t>(pt.shear.max_sweeps));
+  h5.attr(par, "skin", pt.shear.skin);
+  h5.attr(par, "strain", pt.strain);
+  h5.attr(par, "avg_from", pt.avg_from);
+  h5.attr(par, "sample_every", static_cast<std::int64_t>(pt.sample_every));
+  h5.attr(par, "seed", static_cast<std::int64_t>(pt.seed));
+  h5.attr(par, "mean_radius", pt.material.mean_radius);
+  h5.attr(par, "relative_width", pt.material.relative_width);
+  h5.attr(par, "L", r.L);
+
+  const ShearSeries& s = r.series;
+  const auto names = s.names();
+  const auto cols = s.columns();
+  for (std::size_t k = 0; k < names.size(); ++k) h5.dataset(g + "/series/" + names[k], *cols[k]);
+  h5.dataset(g + "/series/alpha", r.alpha);
+
+  const std::string st = g + "/steady";
+  for (const auto& [name, me] : r.steady) {
+    h5.attr(st, name, me.mean);
+    h5.attr(st, name + "_err", me.error);
+  }
+  const std::string d = g + "/diagnostics";
+  h5.attr(d, "steps", static_cast<std::int64_t>(r.steps));
+  h5.attr(d, "capped_fraction", r.capped_fraction);
+  h5.attr(d, "max_overlap_over_D", r.max_overlap_over_D);
+  h5.attr(d, "energy_closure", r.energy_closure);
+  h5.attr(d, "stress_closure", r.stress_closure);
+}
+
+void write_shear_table(const std::string& path, const ShearPointResult& r,
+                       const std::vector<std::string>& header_lines) {
+  const ShearSeries& s = r.series;
+  const Invariants v = invariants(s, r.point.shear.gamma_dot, r.point.nu, r.point.material.mean_diameter());
+  io::write_table(path,
+                  {"strain", "p_over_gd2", "sigma_over_gd2", "T_over_gd2", "sigma_over_p", "gd_over_sqrtT",
+                   "T_over_p", "N1", "alpha", "sweeps_mean"},
+                  {s.strain, v.p_gd2, v.s_gd2, v.T_gd2, v.s_p, v.gd_sqrtT, v.T_p, s.n1, r.alpha, s.sweeps_mean},
+                  header_lines);
+}
+
+std::string summarize(const ShearPointResult& r) {
+  char buf[512];
+  auto m = [&](const char* k) { return r.steady.at(k); };
+  std::snprintf(buf, sizeof buf,
+                "N=%zu nu=%.3f mu=%.2f gd=%g: p/gd2=%.4g(%.2g) sigma/p=%.4f(%.2g) T/gd2=%.4g(%.2g) N1=%.4f(%.2g) "
+                "alpha=%.4g(%.2g) sweeps=%.1f capped=%.3g%% overlap=%.2g<D> closure=%.2g wall=%.1fs",
+                r.point.n, r.point.nu, r.point.shear.mu, r.point.shear.gamma_dot, m("p_over_gd2").mean,
+                m("p_over_gd2").error, m("sigma_over_p").mean, m("sigma_over_p").error, m("T_over_gd2").mean,
+                m("T_over_gd2").error, m("N1").mean, m("N1").error, m("alpha").mean, m("alpha").error,
+                m("sweeps").mean, 100 * r.capped_fraction, r.max_overlap_over_D, r.energy_closure, r.wall_seconds);
+  return buf;
+}
+
+}  // namespace cdrheo::app

@@ -1,0 +1,63 @@
+#pragma once
+// One simple-shear state point, from packing to steady averages: the unit of
+// work every shear driver and sweep is built from. Deterministic in its
+// inputs (the seed fixes the packing; the run itself has no randomness).
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "core/material.hpp"
+#include "io/h5file.hpp"
+#include "measure/block_average.hpp"
+#include "measure/shear_series.hpp"
+#include "scene/simple_shear.hpp"
+
+namespace cdrheo::app {
+
+struct ShearPoint {
+  std::size_t n = 400;
+  double nu = 0.8;
+  double strain = 4.0;      // total strain
+  double avg_from = 1.0;    // steady window [avg_from, strain]
+  int sample_every = 10;    // steps per series row
+  std::uint64_t seed = 1;
+  bool energy = true;       // keep the energy ledger
+  ShearParams shear;        // gamma_dot, dstrain, mu, tol, sweeps, skin
+  Material material;
+};
+
+struct ShearPointResult {
+  ShearPoint point;
+  ShearSeries series;
+  std::vector<double> alpha;
+  // Steady averages with block-averaging errors, keyed by name
+  // (p_over_gd2, sigma_over_gd2, T_over_gd2, sigma_over_p, gd_over_sqrtT,
+  // T_over_p, N1, alpha, inertial_number, sweeps).
+  std::map<std::string, measure::MeanError> steady;
+  double L = 0;
+  std::int64_t steps = 0;
+  double capped_fraction = 0;
+  double max_overlap_over_D = 0;  // largest overlap of the whole run / <D>
+  double energy_closure = 0;      // (injected - dissipated - dKE) / injected, exact ledger
+  double stress_closure = 0;      // (int sigma gd A dt - dissipated - dKE) / int sigma gd A dt
+  double wall_seconds = 0, packing_seconds = 0;
+  Grains final_grains;
+  LeesEdwardsCell final_cell;
+};
+
+// Runs the point; progress on stderr unless quiet.
+ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet);
+
+// Writes params, series (raw and invariant), steady values and diagnostics
+// under `group` ("/" or e.g. "/gd_1e-2").
+void write_shear_point(io::H5Writer& h5, const std::string& group, const ShearPointResult& r);
+
+// Series columns ready for gnuplot: strain, p/gd^2, sigma/gd^2, T/gd^2,
+// sigma/p, gd/sqrt(T), T/p, N1, alpha, sweeps_mean.
+void write_shear_table(const std::string& path, const ShearPointResult& r,
+                       const std::vector<std::string>& header_lines);
+
+// One-line summary for logs and notes.
+std::string summarize(const ShearPointResult& r);
+
+}  // namespace cdrheo::app

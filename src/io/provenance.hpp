@@ -1,0 +1,27 @@
+#pragma once
+// Provenance written into every output: program, code version (git describe
+// at build time), compiler and floating-point flags, preset and seed. No
+// timestamps or wall times go into the HDF5 file, so identical inputs give
+// identical bytes; run times are written to a separate timing.txt.
+#include <string>
+#include <vector>
+
+#include "io/h5file.hpp"
+
+namespace cdrheo::io {
+
+struct Provenance {
+  std::string program;
+  std::string preset;
+  unsigned long long seed = 0;
+};
+
+void write_provenance(H5Writer& h5, const Provenance& p);
+
+// The same facts as "# key: value" lines for a table header.
+std::vector<std::string> provenance_lines(const Provenance& p);
+
+// Code version of this build.
+std::string code_version();
+
+}  // namespace cdrheo::io
