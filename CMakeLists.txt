@@ -49,6 +49,8 @@ foreach(dir ${CDRHEO_FIGURE_DIRS})
     set(exe fig${name})
     add_executable(${exe} ${dir}/main.cpp)
     target_link_libraries(${exe} PRIVATE cdrheo)
+    # The driver finds its gnuplot script (figures/NN_name/plot.gp) through this.
+    target_compile_definitions(${exe} PRIVATE CDRHEO_FIGURE_DIR="${dir}")
     list(APPEND CDRHEO_FIGURES ${exe})
   endif()
 endforeach()

@@ -172,6 +172,14 @@ void Cli::add_count(const std::string& name, long& var, long min, const std::str
   add_integer<long>(name, var, min, help, "");
 }
 
+void Cli::add_count(const std::string& name, int& var, int min, const std::string& help) {
+  add_integer<int>(name, var, min, help, "");
+}
+
+void Cli::add_count(const std::string& name, std::size_t& var, std::size_t min, const std::string& help) {
+  add_integer<std::size_t>(name, var, min, help, "");
+}
+
 void Cli::add_flag(const std::string& name, bool& var, const std::string& help) {
   require_not_parsed(name);
   add_entry(app_.add_flag(name, var), help, "", [&var] { return var ? "on" : "off"; },

@@ -53,6 +53,8 @@ class Cli {
                  bool lo_open = false, bool hi_open = false);  // [lo,hi], ends optionally open
   // Integer >= min; "1.5" and "1e3" are rejected.
   void add_count(const std::string& name, long& var, long min, const std::string& help);
+  void add_count(const std::string& name, int& var, int min, const std::string& help);
+  void add_count(const std::string& name, std::size_t& var, std::size_t min, const std::string& help);
   void add_flag(const std::string& name, bool& var, const std::string& help);
   void add_string(const std::string& name, std::string& var, const std::string& help);
   void add_choice(const std::string& name, std::string& var, std::vector<std::string> choices,

@@ -72,6 +72,7 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
     worst = std::max(worst, -sim.last().min_gap);
     if ((k & 255) == 0) progress.update(sim.strain());
   }
+  progress.update(sim.strain());
   progress.finish();
   r.wall_seconds = seconds_since(t0);
   r.steps = steps;

@@ -1,0 +1,53 @@
+#include "app/figure_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "io/gnuplot.hpp"
+
+namespace cdrheo::app {
+
+FigureOutput::FigureOutput(Cli& cli, std::string name, std::string inputs, std::string figure_dir)
+    : name_(std::move(name)), figure_dir_(std::move(figure_dir)), dir_(cli.output_dir()), no_plot_(cli.common().no_plot) {
+  prov_.program = name_;
+  prov_.preset = cli.common().preset;
+  prov_.seed = cli.common().seed;
+  golden_.name = name_;
+  golden_.header = io::golden_header("preset=" + prov_.preset + " seed=" + std::to_string(prov_.seed) + " " + inputs,
+                                     name_ + " (candidate)");
+  if (!no_plot_) io::find_gnuplot();  // fail before the run, not after it
+}
+
+void FigureOutput::golden(const std::string& key, double value, double rel_tol, double abs_tol,
+                          const std::string& why) {
+  if (!std::isfinite(value)) throw Error("golden value '" + key + "' is not finite: the run went wrong");
+  golden_.entries.push_back({key, value, rel_tol, abs_tol, why});
+}
+
+void FigureOutput::golden_exact(const std::string& key, double value, double rel_tol, const std::string& why) {
+  golden(key, value, rel_tol, 0.0, "exact trajectory; " + why);
+}
+
+void FigureOutput::golden_steady(const std::string& key, const measure::MeanError& me, double k) {
+  char why[200];
+  std::snprintf(why, sizeof why, "steady mean of %zu samples; tol = %g x block-averaging SE (SE = %.3g)", me.n, k,
+                me.error);
+  golden(key, me.mean, 0.0, k * me.error, why);
+}
+
+int FigureOutput::finish(double wall_seconds) {
+  io::write_golden(file("golden_candidate.golden"), golden_);
+  {
+    std::ofstream t(file("timing.txt"));
+    t << "program " << name_ << "\npreset " << prov_.preset << "\nwall_seconds " << wall_seconds << "\n";
+  }
+  if (!no_plot_) {
+    const std::string script = figure_dir_ + "/plot.gp";
+    io::run_gnuplot(script, dir_.string(), file(name_));
+  }
+  return 0;
+}
+
+}  // namespace cdrheo::app

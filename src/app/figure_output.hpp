@@ -1,0 +1,47 @@
+#pragma once
+// Everything a figure driver writes besides its own data: the output folder,
+// provenance, the golden candidate (values with tolerances and their
+// justification), timing.txt, and the gnuplot call that makes PNG and PDF.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/cli.hpp"
+#include "io/golden.hpp"
+#include "io/provenance.hpp"
+#include "measure/block_average.hpp"
+
+namespace cdrheo::app {
+
+class FigureOutput {
+ public:
+  // Call after cli.parse(): creates the output folder (default out/<name>).
+  // figure_dir: the driver's source folder holding plot.gp (CDRHEO_FIGURE_DIR).
+  FigureOutput(Cli& cli, std::string name, std::string inputs, std::string figure_dir);
+
+  const std::filesystem::path& dir() const { return dir_; }
+  std::string file(const std::string& leaf) const { return (dir_ / leaf).string(); }
+  const io::Provenance& provenance() const { return prov_; }
+  std::vector<std::string> header_lines() const { return io::provenance_lines(prov_); }
+
+  // Golden candidate entries.
+  void golden(const std::string& key, double value, double rel_tol, double abs_tol, const std::string& why);
+  // A value from a short exact trajectory: deterministic, so only round-off
+  // (amplified by the chaotic dynamics over the window) may change it.
+  void golden_exact(const std::string& key, double value, double rel_tol, const std::string& why);
+  // A steady-state mean: tolerance k standard errors (block averaging).
+  void golden_steady(const std::string& key, const measure::MeanError& me, double k = 4.0);
+
+  // Writes golden_candidate.golden and timing.txt, then runs <figure_dir>/plot.gp
+  // unless --no-plot. Returns the driver's exit code (0).
+  int finish(double wall_seconds);
+
+ private:
+  std::string name_, figure_dir_;
+  std::filesystem::path dir_;
+  io::Provenance prov_;
+  bool no_plot_;
+  io::GoldenFile golden_;
+};
+
+}  // namespace cdrheo::app

@@ -1,0 +1,41 @@
+#include "app/shear_options.hpp"
+
+#include "core/error.hpp"
+
+namespace cdrheo::app {
+
+void apply_shear_preset(const std::string& preset, ShearPoint& pt) {
+  if (preset == "paper") {
+    pt.n = 2500;
+    pt.strain = 10.0;
+    pt.avg_from = 2.0;
+  } else {
+    pt.n = 900;
+    pt.strain = 6.0;
+    pt.avg_from = 1.0;
+  }
+}
+
+void add_shear_options(Cli& cli, ShearPoint& pt) {
+  cli.add_count("--N", pt.n, std::size_t{2}, "number of grains");
+  cli.add_range("--nu", pt.nu, 0.0, 0.9, "packing fraction", "dimensionless", true, true);
+  cli.add_nonneg("--mu", pt.shear.mu, "Coulomb friction coefficient", "dimensionless");
+  cli.add_positive("--gamma-dot", pt.shear.gamma_dot, "shear rate", "1/time");
+  cli.add_positive("--dstrain", pt.shear.dstrain, "time step as a strain increment dt*gamma_dot", "strain");
+  cli.add_positive("--tol", pt.shear.tol, "NLGS relative tolerance on the impulses", "dimensionless");
+  cli.add_count("--max-sweeps", pt.shear.max_sweeps, 1, "NLGS sweep cap per step");
+  cli.add_positive("--skin", pt.shear.skin, "Verlet skin", "length, <R> = 0.7");
+  cli.add_positive("--strain", pt.strain, "total shear strain", "strain");
+  cli.add_nonneg("--avg-from", pt.avg_from, "start of the steady-state window", "strain");
+  cli.add_count("--sample-every", pt.sample_every, 1, "steps per time-series row");
+  cli.on_preset([&pt](const std::string& preset) { apply_shear_preset(preset, pt); });
+}
+
+void finish_shear_options(const CommonOptions& common, ShearPoint& pt) {
+  pt.seed = common.seed;
+  if (pt.avg_from >= pt.strain)
+    throw Error("--avg-from (" + std::to_string(pt.avg_from) + ") must be below --strain (" +
+                std::to_string(pt.strain) + ")");
+}
+
+}  // namespace cdrheo::app
