@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Runs every figure driver that exists with one preset, two at a time (the
+# drivers are single-threaded), into out/<figure>/, and lists the PNGs.
+# Usage: paper_scripts/run_figures.sh BUILD_DIR PRESET
+set -euo pipefail
+build=${1:?build dir}
+preset=${2:-quick}
+jobs=${JOBS:-2}
+top=$(cd "$(dirname "$0")/.." && pwd)
+mapfile -t drivers < <(find "$build" -maxdepth 1 -type f -executable -name 'fig[0-9][0-9]_*' | sort)
+if [ ${#drivers[@]} -eq 0 ]; then echo "run_figures: no figure drivers in $build" >&2; exit 1; fi
+start=$(date +%s)
+printf '%s\n' "${drivers[@]}" | xargs -P "$jobs" -I{} sh -c \
+  'name=$(basename "$1"); "$1" --preset "$2" --out "$3/out/$name" --quiet || { echo "run_figures: $name failed" >&2; exit 255; }' \
+  _ {} "$preset" "$top"
+echo "figures ($preset preset) done in $(( $(date +%s) - start )) s:"
+for d in "${drivers[@]}"; do n=$(basename "$d"); ls "$top/out/$n/$n.png" 2>/dev/null || echo "  missing: $n.png"; done
