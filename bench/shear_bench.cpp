@@ -1,0 +1,61 @@
+// Benchmark: wall seconds per unit strain of simple shear, with the solver
+// diagnostics that explain it (sweeps per step, share of steps at the cap,
+// largest overlap) and the steady values measured on the way.
+// Usage: shear_bench [--N 2500] [--nu 0.8] [--mu 0] [--strain 2] [--avg-from 1]
+//                    [--dstrain 1e-3] [--tol 1e-4] [--out FILE]
+#include <cstdio>
+#include <fstream>
+#include <sys/utsname.h>
+#include <thread>
+
+#include "app/cli.hpp"
+#include "app/shear_options.hpp"
+#include "app/shear_point.hpp"
+#include "core/error.hpp"
+#include "io/provenance.hpp"
+
+using namespace cdrheo;
+
+int main(int argc, char** argv) {
+  return app::run_main("shear_bench", argc, argv, [](app::Cli& cli) {
+    auto& common = cli.common();
+    app::ShearPoint pt;
+    pt.energy = false;  // what a production run pays for
+    add_shear_options(cli, pt);
+    std::string out;
+    cli.add_string("--result", out, "append one result line to this file");
+    cli.on_preset([&pt](const std::string&) {
+      pt.n = 2500;
+      pt.strain = 2.0;
+      pt.avg_from = 1.0;
+    });
+    cli.parse();
+    app::finish_shear_options(common, pt);
+    const auto r = app::run_shear_point(pt, "bench", common.quiet);
+    const double wall_per_strain = r.wall_seconds / pt.strain;
+    char line[1024];
+    std::snprintf(line, sizeof line,
+                  "%zu %.3f %.2f %g %g %.4f %.1f %.3g %.3g %.4g %.3g %.4g %.3g %.4g %.3g",
+                  pt.n, pt.nu, pt.shear.mu, pt.shear.dstrain, pt.shear.tol, wall_per_strain,
+                  r.steady.at("sweeps").mean, r.capped_fraction, r.max_overlap_over_D,
+                  r.steady.at("p_over_gd2").mean, r.steady.at("p_over_gd2").error,
+                  r.steady.at("sigma_over_p").mean, r.steady.at("sigma_over_p").error,
+                  r.steady.at("T_over_gd2").mean, r.steady.at("T_over_gd2").error);
+    std::printf("%s\n", line);
+    if (!out.empty()) {
+      const bool fresh = !std::ifstream(out).good();
+      std::ofstream f(out, std::ios::app);
+      if (!f) throw Error("cannot write benchmark result to '" + out + "'");
+      if (fresh) {
+        utsname u{};
+        uname(&u);
+        f << "# cdrheo shear benchmark, code " << io::code_version() << ", " << u.machine << " " << u.release << ", "
+          << std::thread::hardware_concurrency() << " hardware threads\n"
+          << "# N nu mu dstrain tol wall_s_per_strain sweeps_per_step capped_fraction max_overlap_D "
+             "p_gd2 p_gd2_err sigma_p sigma_p_err T_gd2 T_gd2_err\n";
+      }
+      f << line << "\n";
+    }
+    return 0;
+  });
+}
