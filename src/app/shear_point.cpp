@@ -90,6 +90,10 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
     r.stress_closure = (st - diss - dke) / st;
   }
 
+  const std::size_t in_window = measure::slice_by(s.strain, s.strain, pt.avg_from, pt.strain).size();
+  if (in_window < 2)
+    throw Error("the steady window [" + std::to_string(pt.avg_from) + ", " + std::to_string(pt.strain) + "] holds " +
+                std::to_string(in_window) + " series rows: lengthen --strain or lower --avg-from/--sample-every");
   const Invariants v = invariants(s, gd, pt.nu, pt.material.mean_diameter());
   auto steady = [&](const std::vector<double>& x) {
     return measure::block_average(measure::slice_by(s.strain, x, pt.avg_from, pt.strain));

@@ -65,7 +65,7 @@ void insert_randomly(Grains& g, const LeesEdwardsCell& cell, Rng& rng) {
 
 // One projection: find displacements (as velocities with dt = 1) that close
 // every overlap, g + u_n >= 0, weighted by the masses; apply them.
-SolveResult project(Grains& g, const LeesEdwardsCell& cell, VerletList& verlet, ContactSet& c) {
+SolveResult project(Grains& g, const LeesEdwardsCell& cell, VerletList& verlet, ContactSet& c, double max_move) {
   verlet.build(g, cell);
   const auto& pairs = verlet.pairs();
   c.resize(pairs.size());
@@ -88,11 +88,15 @@ SolveResult project(Grains& g, const LeesEdwardsCell& cell, VerletList& verlet, 
   std::fill(g.vy.begin(), g.vy.end(), 0.0);
   SolverParams sp;
   sp.tol = 1e-8;
-  sp.max_sweeps = 20000;
+  sp.max_sweeps = 5000;
   const SolveResult res = nlgs_solve(c, g, sp);
+  // Near jamming the projection problem has no solution and impulses grow;
+  // capping the move keeps a grain from jumping past neighbours it does not see.
   for (std::size_t k = 0; k < g.size(); ++k) {
-    g.x[k] += g.vx[k];
-    g.y[k] += g.vy[k];
+    const double d = std::hypot(g.vx[k], g.vy[k]);
+    const double s = d > max_move ? max_move / d : 1.0;
+    g.x[k] += s * g.vx[k];
+    g.y[k] += s * g.vy[k];
     cell.wrap(g.x[k], g.y[k]);
   }
   std::fill(g.vx.begin(), g.vx.end(), 0.0);
@@ -137,22 +141,33 @@ Packing make_packing(std::size_t n, double nu, const Material& mat, std::uint64_
   VerletList verlet(0.05 * mat.mean_diameter());
   ContactSet c;
   const double tol = opt.overlap_tol * mat.mean_diameter();
-  double nu_now = nu0;
-  while (true) {
-    int it = 0;
-    double ov = max_overlap(g, cell);
-    while (ov > tol) {
-      if (++it > opt.max_projections)
-        throw Error("cannot reach packing fraction " + fmt(nu) + ": overlaps of " + fmt(ov / mat.mean_diameter()) +
-                    " <D> remain at nu = " + fmt(nu_now) + " after " + std::to_string(opt.max_projections) +
-                    " projections (random close packing is near 0.84 for this polydispersity)");
-      project(g, cell, verlet, c);
+  const double max_move = 0.4 * verlet.skin();  // keeps each projection within the pair list
+  // Projects until overlaps are below tol; false if it does not get there.
+  auto relax = [&](int budget) {
+    for (int it = 0; it < budget; ++it) {
+      if (max_overlap(g, cell) <= tol) return true;
+      project(g, cell, verlet, c, max_move);
       ++out.projections;
-      ov = max_overlap(g, cell);
     }
-    if (nu_now >= nu) break;
-    nu_now = std::min(nu, nu_now + opt.growth_step);
-    scale_radii(nu_now);
+    return max_overlap(g, cell) <= tol;
+  };
+  if (!relax(opt.max_projections)) throw Error("random insertion left overlaps the projections cannot remove");
+  // Grow in stages; a stage that cannot be relaxed is undone and retried
+  // with half the growth, until the growth step is negligible (jammed).
+  double nu_now = nu0, step = opt.growth_step;
+  while (nu_now < nu) {
+    const Grains saved = g;
+    const double nu_try = std::min(nu, nu_now + step);
+    scale_radii(nu_try);
+    if (relax(opt.max_projections)) {
+      nu_now = nu_try;
+      continue;
+    }
+    g = saved;
+    step /= 2;
+    if (step < opt.min_growth_step)
+      throw Error("cannot reach packing fraction " + fmt(nu) + ": the packing jams at nu = " + fmt(nu_now) +
+                  " (random close packing is near 0.84 for this polydispersity)");
   }
   out.grains = std::move(g);
   return out;

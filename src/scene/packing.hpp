@@ -16,8 +16,9 @@ namespace cdrheo {
 
 struct PackingOptions {
   double insert_fraction = 0.35;  // packing fraction of the random insertion
-  double growth_step = 0.01;      // packing-fraction increment per stage
-  int max_projections = 400;      // per stage
+  double growth_step = 0.01;      // packing-fraction increment per stage (halved on failure)
+  double min_growth_step = 1e-4;  // below this the packing is declared jammed
+  int max_projections = 60;       // per stage
   double overlap_tol = 1e-9;      // accepted overlap, in units of <D>
 };
 
