@@ -49,6 +49,19 @@ void check(const ShearPoint& pt) {
 
 }  // namespace
 
+std::string distrust_reason(const ShearPointResult& r) {
+  char buf[160];
+  if (r.capped_fraction >= 0.01) {
+    std::snprintf(buf, sizeof buf, "%.2g%% of steps hit the sweep cap", 100 * r.capped_fraction);
+    return buf;
+  }
+  if (r.max_overlap_over_D >= 1e-3) {
+    std::snprintf(buf, sizeof buf, "overlaps reached %.2g <D>", r.max_overlap_over_D);
+    return buf;
+  }
+  return "";
+}
+
 ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet) {
   check(pt);
   ShearPointResult r;
@@ -65,9 +78,17 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   Progress progress(label, pt.strain, quiet);
   std::int64_t capped = 0;
   double worst = 0.0;
+  std::vector<std::int64_t> snap_steps;
+  for (int k = 1; k <= pt.snapshots; ++k)
+    snap_steps.push_back(std::llround((pt.avg_from + k * (pt.strain - pt.avg_from) / pt.snapshots) / pt.shear.dstrain));
+  std::size_t next_snap = 0;
   for (std::int64_t k = 0; k < steps; ++k) {
     sim.step();
     sampler.after_step();
+    if (next_snap < snap_steps.size() && sim.steps() >= snap_steps[next_snap]) {
+      r.snapshots.push_back({sim.strain(), sim.cell(), sim.grains()});
+      ++next_snap;
+    }
     capped += sim.last().converged ? 0 : 1;
     worst = std::max(worst, -sim.last().min_gap);
     if ((k & 255) == 0) progress.update(sim.strain());
@@ -108,8 +129,6 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   r.steady["alpha"] = steady(r.alpha);
   r.steady["inertial_number"] = steady(v.inertial);
   r.steady["sweeps"] = steady(s.sweeps_mean);
-  r.final_grains = sim.grains();
-  r.final_cell = sim.cell();
   return r;
 }
 

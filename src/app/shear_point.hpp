@@ -22,8 +22,15 @@ struct ShearPoint {
   int sample_every = 10;    // steps per series row
   std::uint64_t seed = 1;
   bool energy = true;       // keep the energy ledger
+  int snapshots = 0;        // configurations kept, evenly spaced in the window, the last at the end
   ShearParams shear;        // gamma_dot, dstrain, mu, tol, sweeps, skin
   Material material;
+};
+
+struct Snapshot {
+  double strain = 0;
+  LeesEdwardsCell cell;  // with the offset at that strain
+  Grains grains;
 };
 
 struct ShearPointResult {
@@ -41,9 +48,13 @@ struct ShearPointResult {
   double energy_closure = 0;      // (injected - dissipated - dKE) / injected, exact ledger
   double stress_closure = 0;      // (int sigma gd A dt - dissipated - dKE) / int sigma gd A dt
   double wall_seconds = 0, packing_seconds = 0;
-  Grains final_grains;
-  LeesEdwardsCell final_cell;
+  std::vector<Snapshot> snapshots;
 };
+
+// Whether the solver kept up over the run: fewer than 1% of the steps at
+// the sweep cap and no overlap beyond 1e-3 <D>. Returns "" when trusted,
+// else the reason. Untrusted points are drawn apart (or left out) and reported.
+std::string distrust_reason(const ShearPointResult& r);
 
 // Runs the point; progress on stderr unless quiet.
 ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -20,6 +21,12 @@ std::vector<const std::vector<double>*> ShearSeries::columns() const {
           &T,           &ke,          &e_injected, &e_dissipated, &e_stress, &sweeps_mean,
           &sweeps_max,  &capped,      &max_overlap, &contacts, &active,     &momentum_x,
           &momentum_y};
+}
+
+std::vector<std::vector<double>*> ShearSeries::columns() {
+  std::vector<std::vector<double>*> out;
+  for (const auto* c : std::as_const(*this).columns()) out.push_back(const_cast<std::vector<double>*>(c));
+  return out;
 }
 
 ShearSampler::ShearSampler(SimpleShear& sim, int every, bool energy)

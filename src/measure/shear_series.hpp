@@ -25,6 +25,7 @@ struct ShearSeries {
   // Named columns for writers, in a fixed order.
   std::vector<std::string> names() const;
   std::vector<const std::vector<double>*> columns() const;
+  std::vector<std::vector<double>*> columns();  // same order, for readers
 };
 
 class ShearSampler {

@@ -1,0 +1,13 @@
+// Figure 6 (scaledlevspacking): steady p/gd^2, sigma/gd^2, T/gd^2 and sigma/p
+// versus packing fraction, mu = 0. The paper: little change at low nu, a
+// large increase above nu = 0.75 where the growth turns faster than
+// exponential.
+#include "app/sweep_figure.hpp"
+
+int main(int argc, char** argv) {
+  return cdrheo::app::run_main("fig06_scaledlevspacking", argc, argv, [](cdrheo::app::Cli& cli) {
+    return cdrheo::app::run_sweep_figure(
+        cli, {"fig06_scaledlevspacking", CDRHEO_FIGURE_DIR, false,
+              {"p_over_gd2", "sigma_over_gd2", "T_over_gd2", "sigma_over_p"}, nullptr});
+  });
+}

@@ -1,0 +1,41 @@
+// Figure 13 (alphavspacking): steady alpha versus packing fraction for
+// mu = 0 and mu = 0.4, with the fit alpha = a exp(b nu) for mu = 0. The
+// paper: exponential for frictionless grains, no obvious form with friction.
+#include <cmath>
+#include <cstdio>
+
+#include "app/sweep_figure.hpp"
+#include "app/sweep_output.hpp"
+#include "io/table.hpp"
+#include "theory/exponential_fit.hpp"
+
+using namespace cdrheo;
+
+int main(int argc, char** argv) {
+  return app::run_main("fig13_alphavspacking", argc, argv, [](app::Cli& cli) {
+    auto fit = [](app::FigureOutput& out, io::H5Writer& h5, const app::SweepOutcome& mu0, const app::SweepOutcome*) {
+      std::vector<double> nu, a, e;
+      for (std::size_t k : app::trusted_points(mu0)) {
+        nu.push_back(mu0.results[k].point.nu);
+        a.push_back(mu0.results[k].steady.at("alpha").mean);
+        e.push_back(mu0.results[k].steady.at("alpha").error);
+      }
+      const theory::ExponentialFit f = theory::fit_exponential(nu, a, e);
+      h5.attr("/fit_mu0", "model", std::string("alpha = a exp(b nu), weighted least squares on ln alpha"));
+      h5.attr("/fit_mu0", "a", f.a);
+      h5.attr("/fit_mu0", "a_err", f.a_err);
+      h5.attr("/fit_mu0", "b", f.b);
+      h5.attr("/fit_mu0", "b_err", f.b_err);
+      h5.attr("/fit_mu0", "chi2", f.chi2);
+      h5.attr("/fit_mu0", "dof", static_cast<std::int64_t>(f.dof));
+      io::write_table(out.file("fit_mu0.dat"), {"a", "a_err", "b", "b_err", "chi2", "dof"},
+                      {{f.a}, {f.a_err}, {f.b}, {f.b_err}, {f.chi2}, {static_cast<double>(f.dof)}},
+                      out.header_lines());
+      // Fit parameters follow from the golden alpha values; tolerance from their errors.
+      out.golden("fit_b", f.b, 0.0, 4 * f.b_err, "fitted exponent; tol = 4 x its standard error");
+      std::fprintf(stderr, "alpha(nu) = %.4g(%.2g) exp(%.4g(%.2g) nu), chi2/dof = %.3g/%d\n", f.a, f.a_err, f.b,
+                   f.b_err, f.chi2, f.dof);
+    };
+    return app::run_sweep_figure(cli, {"fig13_alphavspacking", CDRHEO_FIGURE_DIR, true, {"alpha"}, fit});
+  });
+}

@@ -1,0 +1,61 @@
+#include "app/sweeps.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace cdrheo::app {
+
+void apply_sweep_preset(const std::string& preset, SweepSettings& s) {
+  s.base.snapshots = 4;
+  s.base.energy = false;  // the sweeps need stresses and T, not the energy ledger
+  s.base.sample_every = 10;
+  if (preset == "paper") {
+    s.base.n = 2500;
+    s.base.strain = 10.0;
+    s.base.avg_from = 2.0;
+    s.nu_frictionless = {0.60, 0.64, 0.68, 0.70, 0.72, 0.74, 0.75, 0.76, 0.77, 0.78,
+                         0.79, 0.80, 0.81, 0.82, 0.825, 0.83};
+    s.nu_frictional = {0.60, 0.64, 0.68, 0.70, 0.72, 0.74, 0.76, 0.77, 0.78, 0.79, 0.80};
+  } else {
+    s.base.n = 400;
+    s.base.strain = 4.0;
+    s.base.avg_from = 1.0;
+    s.nu_frictionless = {0.60, 0.66, 0.70, 0.73, 0.75, 0.77, 0.79, 0.80, 0.81, 0.82};
+    s.nu_frictional = {0.60, 0.66, 0.70, 0.73, 0.75, 0.77, 0.79};
+  }
+}
+
+void add_sweep_options(Cli& cli, SweepSettings& s) {
+  cli.add_count("--N", s.base.n, std::size_t{2}, "grains per point");
+  cli.add_positive("--strain", s.base.strain, "total shear strain per point", "strain");
+  cli.add_nonneg("--avg-from", s.base.avg_from, "start of the steady-state window", "strain");
+  cli.add_positive("--dstrain", s.base.shear.dstrain, "time step as a strain increment dt*gamma_dot", "strain");
+  cli.add_positive("--tol", s.base.shear.tol, "NLGS relative tolerance", "dimensionless");
+  cli.add_count("--max-sweeps", s.base.shear.max_sweeps, 1, "NLGS sweep cap per step");
+  cli.add_string("--cache", s.cache_dir, "folder of cached sweep points (shared by the shear figures)");
+  cli.on_preset([&s](const std::string& preset) { apply_sweep_preset(preset, s); });
+}
+
+std::vector<ShearPoint> density_sweep(const SweepSettings& s, bool frictional) {
+  std::vector<ShearPoint> pts;
+  for (double nu : frictional ? s.nu_frictional : s.nu_frictionless) {
+    ShearPoint p = s.base;
+    p.nu = nu;
+    p.shear.mu = frictional ? s.mu_frictional : 0.0;
+    if (p.avg_from >= p.strain) throw Error("--avg-from must be below --strain");
+    pts.push_back(p);
+  }
+  return pts;
+}
+
+ShearPoint sweep_point_at(const SweepSettings& s, bool frictional, double nu) {
+  const auto pts = density_sweep(s, frictional);
+  if (pts.empty()) throw Error("the sweep has no points");
+  const ShearPoint* best = &pts.front();
+  for (const auto& p : pts)
+    if (std::abs(p.nu - nu) < std::abs(best->nu - nu)) best = &p;
+  return *best;
+}
+
+}  // namespace cdrheo::app
