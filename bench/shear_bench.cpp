@@ -2,13 +2,15 @@
 // diagnostics that explain it (sweeps per step, share of steps at the cap,
 // largest overlap) and the steady values measured on the way.
 // Usage: shear_bench [--N 2500] [--nu 0.8] [--mu 0] [--strain 2] [--avg-from 1]
-//                    [--dstrain 1e-3] [--tol 1e-4] [--out FILE]
+//                    [--dstrain 1e-3] [--tol 1e-4] [--out DIR]
+// Appends one line to DIR/shear_bench.txt (default bench/results).
 #include <cstdio>
 #include <fstream>
 #include <sys/utsname.h>
 #include <thread>
 
 #include "app/cli.hpp"
+#include "app/output_dir.hpp"
 #include "app/shear_options.hpp"
 #include "app/shear_point.hpp"
 #include "core/error.hpp"
@@ -19,11 +21,10 @@ using namespace cdrheo;
 int main(int argc, char** argv) {
   return app::run_main("shear_bench", argc, argv, [](app::Cli& cli) {
     auto& common = cli.common();
+    common.out = "bench/results";
     app::ShearPoint pt;
     pt.energy = false;  // what a production run pays for
     add_shear_options(cli, pt);
-    std::string out;
-    cli.add_string("--result", out, "append one result line to this file");
     cli.on_preset([&pt](const std::string&) {
       pt.n = 2500;
       pt.strain = 2.0;
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     });
     cli.parse();
     app::finish_shear_options(common, pt);
+    const std::string out = (app::prepare_output_dir(common.out, "bench") / "shear_bench.txt").string();
     const auto r = app::run_shear_point(pt, "bench", common.quiet);
     const double wall_per_strain = r.wall_seconds / pt.strain;
     char line[1024];
@@ -42,7 +44,7 @@ int main(int argc, char** argv) {
                   r.steady.at("sigma_over_p").mean, r.steady.at("sigma_over_p").error,
                   r.steady.at("T_over_gd2").mean, r.steady.at("T_over_gd2").error);
     std::printf("%s\n", line);
-    if (!out.empty()) {
+    {
       const bool fresh = !std::ifstream(out).good();
       std::ofstream f(out, std::ios::app);
       if (!f) throw Error("cannot write benchmark result to '" + out + "'");

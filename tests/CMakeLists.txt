@@ -12,3 +12,29 @@ foreach(ref ${CDRHEO_GOLDEN_FILES})
     set_tests_properties(golden_${name} PROPERTIES LABELS golden TIMEOUT 600)
   endif()
 endforeach()
+
+# ---- Command-line tests (label cli) -----------------------------------------
+# cli_bad_input runs every case of tests/cli/bad_input.table (command line ->
+# expected exit code and message) through tests/cli/run_bad_input.sh;
+# cli_harness_selftest runs the same harness on harness_selftest.table, whose
+# wrong_* cases have wrong expectations, and passes only if the harness
+# reports exactly those, so cli_bad_input cannot pass vacuously.
+find_program(CDRHEO_BASH bash)
+set(CDRHEO_CLI_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+if(CDRHEO_BASH AND TARGET fig05_soverpandeoversqrtTvsshear AND TARGET shear_bench)
+  add_test(NAME cli_bad_input
+           COMMAND ${CDRHEO_BASH} ${CDRHEO_CLI_DIR}/run_bad_input.sh
+                   --table ${CDRHEO_CLI_DIR}/bad_input.table --timeout 60
+                   --bin $<TARGET_FILE_DIR:fig05_soverpandeoversqrtTvsshear>
+                   --bin $<TARGET_FILE_DIR:shear_bench>)
+  set_tests_properties(cli_bad_input PROPERTIES LABELS cli TIMEOUT 900)
+endif()
+if(CDRHEO_BASH AND TARGET fig05_soverpandeoversqrtTvsshear)
+  add_test(NAME cli_harness_selftest
+           COMMAND ${CDRHEO_BASH} ${CDRHEO_CLI_DIR}/run_bad_input.sh
+                   --table ${CDRHEO_CLI_DIR}/harness_selftest.table --timeout 60
+                   --bin $<TARGET_FILE_DIR:fig05_soverpandeoversqrtTvsshear>
+                   --expect-failures wrong_)
+  set_tests_properties(cli_harness_selftest PROPERTIES LABELS cli TIMEOUT 300)
+endif()
+# ---- end of command-line tests -----------------------------------------------

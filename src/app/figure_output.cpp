@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <unistd.h>
 
 #include "core/error.hpp"
 #include "io/gnuplot.hpp"
@@ -18,6 +19,14 @@ FigureOutput::FigureOutput(Cli& cli, std::string name, std::string inputs, std::
   golden_.header = io::golden_header("preset=" + prov_.preset + " seed=" + std::to_string(prov_.seed) + " " + inputs,
                                      name_ + " (candidate)");
   if (!no_plot_) io::find_gnuplot();  // fail before the run, not after it
+  staging_ = dir_ / (".staging-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(staging_);
+  std::filesystem::create_directory(staging_);
+}
+
+FigureOutput::~FigureOutput() {
+  std::error_code ec;
+  std::filesystem::remove_all(staging_, ec);
 }
 
 void FigureOutput::golden(const std::string& key, double value, double rel_tol, double abs_tol,
@@ -43,9 +52,12 @@ int FigureOutput::finish(double wall_seconds) {
     std::ofstream t(file("timing.txt"));
     t << "program " << name_ << "\npreset " << prov_.preset << "\nwall_seconds " << wall_seconds << "\n";
   }
+  for (const auto& e : std::filesystem::directory_iterator(staging_))
+    std::filesystem::rename(e.path(), dir_ / e.path().filename());
+  std::filesystem::remove(staging_);
   if (!no_plot_) {
     const std::string script = figure_dir_ + "/plot.gp";
-    io::run_gnuplot(script, dir_.string(), file(name_));
+    io::run_gnuplot(script, dir_.string(), (dir_ / name_).string());
   }
   return 0;
 }

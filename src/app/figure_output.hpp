@@ -19,8 +19,13 @@ class FigureOutput {
   // figure_dir: the driver's source folder holding plot.gp (CDRHEO_FIGURE_DIR).
   FigureOutput(Cli& cli, std::string name, std::string inputs, std::string figure_dir);
 
+  ~FigureOutput();  // a run that failed leaves the folder as it was
+
   const std::filesystem::path& dir() const { return dir_; }
-  std::string file(const std::string& leaf) const { return (dir_ / leaf).string(); }
+  // Files are written into a staging folder and moved into dir() together by
+  // finish(), so a run that fails half-way never mixes its files with those
+  // of an earlier run.
+  std::string file(const std::string& leaf) const { return (staging_ / leaf).string(); }
   const io::Provenance& provenance() const { return prov_; }
   std::vector<std::string> header_lines() const { return io::provenance_lines(prov_); }
 
@@ -32,13 +37,14 @@ class FigureOutput {
   // A steady-state mean: tolerance k standard errors (block averaging).
   void golden_steady(const std::string& key, const measure::MeanError& me, double k = 4.0);
 
-  // Writes golden_candidate.golden and timing.txt, then runs <figure_dir>/plot.gp
+  // Writes golden_candidate.golden and timing.txt, moves every staged file
+  // into dir(), then runs <figure_dir>/plot.gp
   // unless --no-plot. Returns the driver's exit code (0).
   int finish(double wall_seconds);
 
  private:
   std::string name_, figure_dir_;
-  std::filesystem::path dir_;
+  std::filesystem::path dir_, staging_;
   io::Provenance prov_;
   bool no_plot_;
   io::GoldenFile golden_;

@@ -114,7 +114,7 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   const std::size_t in_window = measure::slice_by(s.strain, s.strain, pt.avg_from, pt.strain).size();
   if (in_window < 2)
     throw Error("the steady window [" + std::to_string(pt.avg_from) + ", " + std::to_string(pt.strain) + "] holds " +
-                std::to_string(in_window) + " series rows: lengthen --strain or lower --avg-from/--sample-every");
+                std::to_string(in_window) + " series rows: lengthen --strain, lower --avg-from or --sample-every, or refine --dstrain");
   const Invariants v = invariants(s, gd, pt.nu, pt.material.mean_diameter());
   auto steady = [&](const std::vector<double>& x) {
     return measure::block_average(measure::slice_by(s.strain, x, pt.avg_from, pt.strain));
@@ -129,6 +129,11 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   r.steady["alpha"] = steady(r.alpha);
   r.steady["inertial_number"] = steady(v.inertial);
   r.steady["sweeps"] = steady(s.sweeps_mean);
+  if (!(r.steady["p_over_gd2"].mean > 0))
+    throw Error("no stress developed at packing fraction " + std::to_string(pt.nu) +
+                ": the grains never touched (simple shear needs a dense packing)");
+  for (const auto& [name, me] : r.steady)
+    if (!std::isfinite(me.mean)) throw Error("steady " + name + " is not finite at nu = " + std::to_string(pt.nu));
   return r;
 }
 

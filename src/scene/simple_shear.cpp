@@ -10,7 +10,9 @@ namespace cdrheo {
 
 SimpleShear::SimpleShear(const ShearParams& p, Grains grains, LeesEdwardsCell cell)
     : p_(p), g_(std::move(grains)), cell_(cell), verlet_(p.skin) {
-  if (!(p_.gamma_dot > 0) || !std::isfinite(p_.gamma_dot)) throw Error("gamma_dot must be positive and finite");
+  if (!(p_.gamma_dot >= 1e-100 && p_.gamma_dot <= 1e100))
+    throw Error("gamma_dot = " + std::to_string(p_.gamma_dot) +
+                " is outside [1e-100, 1e100]: stresses scale as gamma_dot^2 and would overflow or underflow");
   if (!(p_.dstrain > 0) || !std::isfinite(p_.dstrain)) throw Error("strain step dt*gamma_dot must be positive");
   if (!(p_.mu >= 0)) throw Error("friction coefficient mu must be >= 0");
   if (!(p_.tol > 0)) throw Error("solver tolerance must be positive");
