@@ -168,6 +168,8 @@ void write_shear_point(io::H5Writer& h5, const std::string& group, const ShearPo
   for (const auto& [name, me] : r.steady) {
     h5.attr(st, name, me.mean);
     h5.attr(st, name + "_err", me.error);
+    h5.attr(st, name + "_n", static_cast<std::int64_t>(me.n));
+    h5.attr(st, name + "_block", static_cast<std::int64_t>(me.block_size));
   }
   const std::string d = g + "/diagnostics";
   h5.attr(d, "steps", static_cast<std::int64_t>(r.steps));

@@ -29,7 +29,7 @@ std::string point_key(const ShearPoint& pt) {
   char buf[768];
   const ShearParams& s = pt.shear;
   std::snprintf(buf, sizeof buf,
-                "cdrheo-shear-point v1; N=%zu nu=%.17g strain=%.17g avg_from=%.17g sample_every=%d seed=%llu "
+                "cdrheo-shear-point v2; N=%zu nu=%.17g strain=%.17g avg_from=%.17g sample_every=%d seed=%llu "
                 "energy=%d snapshots=%d gamma_dot=%.17g dstrain=%.17g mu=%.17g tol=%.17g max_sweeps=%d skin=%.17g "
                 "mean_radius=%.17g relative_width=%.17g; code=%s",
                 pt.n, pt.nu, pt.strain, pt.avg_from, pt.sample_every, static_cast<unsigned long long>(pt.seed),
@@ -101,6 +101,8 @@ ShearPointResult load_point(const std::string& path) {
     measure::MeanError me{};
     me.mean = h5.attr_double("/steady", n);
     me.error = h5.attr_double("/steady", std::string(n) + "_err");
+    me.n = static_cast<std::size_t>(h5.attr_int("/steady", std::string(n) + "_n"));
+    me.block_size = static_cast<std::size_t>(h5.attr_int("/steady", std::string(n) + "_block"));
     r.steady[n] = me;
   }
   r.steps = h5.attr_int("/diagnostics", "steps");
