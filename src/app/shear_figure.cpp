@@ -15,6 +15,8 @@ int run_single_shear_figure(Cli& cli, const SingleShearFigure& fig) {
   ShearPoint pt;
   pt.sample_every = fig.sample_every;
   add_shear_options(cli, pt);
+  RunControl ctl;
+  add_run_control_options(cli, ctl);
   cli.parse();
   finish_shear_options(common, pt);
   const auto t0 = std::chrono::steady_clock::now();
@@ -24,7 +26,13 @@ int run_single_shear_figure(Cli& cli, const SingleShearFigure& fig) {
                 pt.strain);
   FigureOutput out(cli, fig.name, inputs, fig.figure_dir);
 
-  const ShearPointResult r = run_shear_point(pt, fig.name.substr(0, 5), common.quiet);
+  ShearPointResult r;
+  try {
+    r = run_shear_point(pt, fig.name.substr(0, 5), common.quiet, ctl);
+  } catch (const Stopped& s) {
+    std::fprintf(stderr, "%s: %s\n", fig.name.c_str(), s.what());
+    return 3;  // incomplete on purpose: resume with the same --checkpoint
+  }
   io::H5Writer h5(out.file(fig.name + ".h5"));
   io::write_provenance(h5, out.provenance());
   write_shear_point(h5, "/", r);

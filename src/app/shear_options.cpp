@@ -31,6 +31,12 @@ void add_shear_options(Cli& cli, ShearPoint& pt) {
   cli.on_preset([&pt](const std::string& preset) { apply_shear_preset(preset, pt); });
 }
 
+void add_run_control_options(Cli& cli, RunControl& ctl) {
+  cli.add_string("--checkpoint", ctl.checkpoint, "checkpoint file: resume from it if present, write it while running");
+  cli.add_positive("--checkpoint-every", ctl.checkpoint_seconds, "wall time between checkpoints", "s");
+  cli.add_positive("--stop-after", ctl.stop_after_strain, "write a checkpoint at this strain and stop (exit 3)", "strain");
+}
+
 void finish_shear_options(const CommonOptions& common, ShearPoint& pt) {
   pt.seed = common.seed;
   if (pt.avg_from >= pt.strain)

@@ -15,6 +15,9 @@ void add_shear_options(Cli& cli, ShearPoint& pt);
 // Sets the preset defaults on `pt` (what add_shear_options registers).
 void apply_shear_preset(const std::string& preset, ShearPoint& pt);
 
+// --checkpoint FILE, --checkpoint-every SECONDS, --stop-after STRAIN.
+void add_run_control_options(Cli& cli, RunControl& ctl);
+
 // After parsing: the seed from the common options, consistency checks.
 void finish_shear_options(const CommonOptions& common, ShearPoint& pt);
 

@@ -3,9 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numbers>
 
+#include "app/checkpoint.hpp"
 #include "app/progress.hpp"
+#include "app/shear_store.hpp"
 #include "core/error.hpp"
 #include "io/table.hpp"
 #include "scene/packing.hpp"
@@ -62,7 +65,7 @@ std::string distrust_reason(const ShearPointResult& r) {
   return "";
 }
 
-ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet) {
+ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet, const RunControl& ctl) {
   check(pt);
   ShearPointResult r;
   r.point = pt;
@@ -71,18 +74,38 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   r.packing_seconds = seconds_since(t0);
   r.L = pk.cell.L();
 
-  t0 = Clock::now();
   SimpleShear sim(pt.shear, std::move(pk.grains), pk.cell);
   ShearSampler sampler(sim, pt.sample_every, pt.energy);
+  std::int64_t capped = 0;
+  double worst = 0.0, wall_before = 0.0;
+  const std::string key = point_key(pt);
+  if (!ctl.checkpoint.empty() && std::filesystem::exists(ctl.checkpoint)) {
+    ShearCheckpoint c = load_checkpoint(ctl.checkpoint);
+    if (c.key != key)
+      throw Error("checkpoint '" + ctl.checkpoint + "' belongs to another run (inputs or code version differ)");
+    sim.load_state(c.sim);
+    sampler.restore(std::move(c.sampler));
+    capped = c.capped;
+    worst = c.worst_overlap;
+    wall_before = c.wall_seconds;
+    r.packing_seconds = c.packing_seconds;
+    r.snapshots = std::move(c.snapshots);
+    if (!quiet) std::fprintf(stderr, "[%s] resuming from checkpoint at strain %g\n", label.c_str(), sim.strain());
+  }
+  auto checkpoint = [&] {
+    save_checkpoint(ctl.checkpoint, {key, sim.save_state(), sampler.state(), capped, worst,
+                                     wall_before + seconds_since(t0), r.packing_seconds, r.snapshots});
+  };
+
+  t0 = Clock::now();
+  auto last_checkpoint = t0;
   const auto steps = static_cast<std::int64_t>(std::llround(pt.strain / pt.shear.dstrain));
   Progress progress(label, pt.strain, quiet);
-  std::int64_t capped = 0;
-  double worst = 0.0;
   std::vector<std::int64_t> snap_steps;
   for (int k = 1; k <= pt.snapshots; ++k)
     snap_steps.push_back(std::llround((pt.avg_from + k * (pt.strain - pt.avg_from) / pt.snapshots) / pt.shear.dstrain));
-  std::size_t next_snap = 0;
-  for (std::int64_t k = 0; k < steps; ++k) {
+  std::size_t next_snap = r.snapshots.size();
+  while (sim.steps() < steps) {
     sim.step();
     sampler.after_step();
     if (next_snap < snap_steps.size() && sim.steps() >= snap_steps[next_snap]) {
@@ -91,11 +114,20 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
     }
     capped += sim.last().converged ? 0 : 1;
     worst = std::max(worst, -sim.last().min_gap);
-    if ((k & 255) == 0) progress.update(sim.strain());
+    if ((sim.steps() & 255) == 0) progress.update(sim.strain());
+    if (!ctl.checkpoint.empty() && sampler.at_row_boundary() && sim.steps() < steps) {
+      const bool stop = sim.strain() >= ctl.stop_after_strain - 0.5 * pt.shear.dstrain;
+      if (stop || std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= ctl.checkpoint_seconds) {
+        checkpoint();
+        last_checkpoint = Clock::now();
+      }
+      if (stop) throw Stopped("stopped at strain " + std::to_string(sim.strain()) + " as asked; checkpoint in '" +
+                              ctl.checkpoint + "'");
+    }
   }
   progress.update(sim.strain());
   progress.finish();
-  r.wall_seconds = seconds_since(t0);
+  r.wall_seconds = wall_before + seconds_since(t0);
   r.steps = steps;
   r.capped_fraction = steps ? static_cast<double>(capped) / steps : 0.0;
   r.max_overlap_over_D = worst / pt.material.mean_diameter();
@@ -134,6 +166,10 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
                 ": the grains never touched (simple shear needs a dense packing)");
   for (const auto& [name, me] : r.steady)
     if (!std::isfinite(me.mean)) throw Error("steady " + name + " is not finite at nu = " + std::to_string(pt.nu));
+  if (const std::string why = distrust_reason(r); !why.empty())
+    std::fprintf(stderr, "warning: nu = %.4g, mu = %g: %s (largest overlap %.2g <D>); raise --max-sweeps or lower --dstrain\n",
+                 pt.nu, pt.shear.mu, why.c_str(), r.max_overlap_over_D);
+  if (!ctl.checkpoint.empty()) std::filesystem::remove(ctl.checkpoint);  // the run is complete
   return r;
 }
 
@@ -159,9 +195,7 @@ void write_shear_point(io::H5Writer& h5, const std::string& group, const ShearPo
   h5.attr(par, "L", r.L);
 
   const ShearSeries& s = r.series;
-  const auto names = s.names();
-  const auto cols = s.columns();
-  for (std::size_t k = 0; k < names.size(); ++k) h5.dataset(g + "/series/" + names[k], *cols[k]);
+  write_series(h5, g + "/series", s);
   h5.dataset(g + "/series/alpha", r.alpha);
 
   const std::string st = g + "/steady";

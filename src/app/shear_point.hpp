@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "core/error.hpp"
 #include "core/material.hpp"
 #include "io/h5file.hpp"
 #include "measure/block_average.hpp"
@@ -56,8 +57,25 @@ struct ShearPointResult {
 // else the reason. Untrusted points are drawn apart (or left out) and reported.
 std::string distrust_reason(const ShearPointResult& r);
 
+// Checkpointing of a run (none by default). With a checkpoint path, a run
+// finding a checkpoint of the same point there resumes from it, writes one
+// every checkpoint_seconds of wall time (between series rows), and removes it
+// when complete; stop_after_strain ends the run early with Stopped after
+// writing a checkpoint (runs in chunks, and the restart tests).
+struct RunControl {
+  std::string checkpoint;
+  double checkpoint_seconds = 300;
+  double stop_after_strain = 1e300;
+};
+
+// Thrown when a run stops early on purpose (RunControl::stop_after_strain).
+struct Stopped : Error {
+  using Error::Error;
+};
+
 // Runs the point; progress on stderr unless quiet.
-ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet);
+ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet,
+                                 const RunControl& ctl = {});
 
 // Writes params, series (raw and invariant), steady values and diagnostics
 // under `group` ("/" or e.g. "/gd_1e-2").

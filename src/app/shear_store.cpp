@@ -25,6 +25,74 @@ std::uint64_t fnv1a(const std::string& s) {
 
 }  // namespace
 
+void write_grains(io::H5Writer& h5, const std::string& group, const Grains& g) {
+  h5.dataset(group + "/x", g.x, "length");
+  h5.dataset(group + "/y", g.y, "length");
+  h5.dataset(group + "/vx", g.vx, "length/time, peculiar");
+  h5.dataset(group + "/vy", g.vy, "length/time, peculiar");
+  h5.dataset(group + "/w", g.w, "1/time, about -gamma_dot/2");
+  h5.dataset(group + "/r", g.r, "length");
+  h5.dataset(group + "/id", std::vector<std::int64_t>(g.id.begin(), g.id.end()));
+}
+
+Grains read_grains(const io::H5Reader& h5, const std::string& group) {
+  Grains g;
+  g.resize(h5.read_doubles(group + "/r").size());
+  g.x = h5.read_doubles(group + "/x");
+  g.y = h5.read_doubles(group + "/y");
+  g.vx = h5.read_doubles(group + "/vx");
+  g.vy = h5.read_doubles(group + "/vy");
+  g.w = h5.read_doubles(group + "/w");
+  g.r = h5.read_doubles(group + "/r");
+  const auto id = h5.read_ints(group + "/id");
+  const std::size_t n = g.r.size();
+  if (g.x.size() != n || g.y.size() != n || g.vx.size() != n || g.vy.size() != n || g.w.size() != n || id.size() != n)
+    throw Error("'" + h5.path() + "': grain arrays under " + group + " differ in length");
+  for (std::size_t k = 0; k < n; ++k) g.id[k] = static_cast<std::uint32_t>(id[k]);
+  set_mass_and_inertia(g);
+  return g;
+}
+
+void write_series(io::H5Writer& h5, const std::string& group, const ShearSeries& s) {
+  const auto names = s.names();
+  const auto cols = s.columns();
+  for (std::size_t k = 0; k < names.size(); ++k) h5.dataset(group + "/" + names[k], *cols[k]);
+}
+
+ShearSeries read_series(const io::H5Reader& h5, const std::string& group) {
+  ShearSeries s;
+  const auto names = s.names();
+  auto cols = s.columns();
+  for (std::size_t k = 0; k < names.size(); ++k) *cols[k] = h5.read_doubles(group + "/" + names[k]);
+  return s;
+}
+
+void write_snapshots(io::H5Writer& h5, const std::string& group, const std::vector<Snapshot>& snaps) {
+  h5.attr(group, "count", static_cast<std::int64_t>(snaps.size()));
+  for (std::size_t k = 0; k < snaps.size(); ++k) {
+    const std::string g = group + "/" + std::to_string(k);
+    h5.attr(g, "strain", snaps[k].strain);
+    h5.attr(g, "L", snaps[k].cell.L());
+    h5.attr(g, "offset", snaps[k].cell.offset());
+    write_grains(h5, g, snaps[k].grains);
+  }
+}
+
+std::vector<Snapshot> read_snapshots(const io::H5Reader& h5, const std::string& group) {
+  std::vector<Snapshot> out;
+  const auto count = h5.attr_int(group, "count");
+  for (std::int64_t k = 0; k < count; ++k) {
+    const std::string g = group + "/" + std::to_string(k);
+    Snapshot sn;
+    sn.strain = h5.attr_double(g, "strain");
+    sn.cell = LeesEdwardsCell(h5.attr_double(g, "L"));
+    sn.cell.set_offset(h5.attr_double(g, "offset"));
+    sn.grains = read_grains(h5, g);
+    out.push_back(std::move(sn));
+  }
+  return out;
+}
+
 std::string point_key(const ShearPoint& pt) {
   char buf[768];
   const ShearParams& s = pt.shear;
@@ -51,20 +119,7 @@ void save_point(const std::string& path, const ShearPointResult& r) {
   write_shear_point(h5, "/", r);
   h5.attr("/params", "energy", static_cast<std::int64_t>(r.point.energy));
   h5.attr("/params", "snapshots", static_cast<std::int64_t>(r.point.snapshots));
-  h5.attr("/snapshots", "count", static_cast<std::int64_t>(r.snapshots.size()));
-  for (std::size_t k = 0; k < r.snapshots.size(); ++k) {
-    const Snapshot& sn = r.snapshots[k];
-    const std::string g = "/snapshots/" + std::to_string(k);
-    h5.attr(g, "strain", sn.strain);
-    h5.attr(g, "L", sn.cell.L());
-    h5.attr(g, "offset", sn.cell.offset());
-    h5.dataset(g + "/x", sn.grains.x, "length");
-    h5.dataset(g + "/y", sn.grains.y, "length");
-    h5.dataset(g + "/vx", sn.grains.vx, "length/time, peculiar");
-    h5.dataset(g + "/vy", sn.grains.vy, "length/time, peculiar");
-    h5.dataset(g + "/w", sn.grains.w, "1/time, about -gamma_dot/2");
-    h5.dataset(g + "/r", sn.grains.r, "length");
-  }
+  write_snapshots(h5, "/snapshots", r.snapshots);
   h5.commit();
 }
 
@@ -92,10 +147,7 @@ ShearPointResult load_point(const std::string& path) {
   pt.snapshots = static_cast<int>(pi("snapshots"));
   r.L = pd("L");
 
-  const auto names = r.series.names();
-  auto cols = r.series.columns();
-  for (std::size_t k = 0; k < names.size(); ++k)
-    *cols[k] = h5.read_doubles("/series/" + names[k]);
+  r.series = read_series(h5, "/series");
   r.alpha = h5.read_doubles("/series/alpha");
   for (const char* n : kSteadyNames) {
     measure::MeanError me{};
@@ -110,23 +162,7 @@ ShearPointResult load_point(const std::string& path) {
   r.max_overlap_over_D = h5.attr_double("/diagnostics", "max_overlap_over_D");
   r.energy_closure = h5.attr_double("/diagnostics", "energy_closure");
   r.stress_closure = h5.attr_double("/diagnostics", "stress_closure");
-  const auto count = h5.attr_int("/snapshots", "count");
-  for (std::int64_t k = 0; k < count; ++k) {
-    const std::string g = "/snapshots/" + std::to_string(k);
-    Snapshot sn;
-    sn.strain = h5.attr_double(g, "strain");
-    sn.cell = LeesEdwardsCell(h5.attr_double(g, "L"));
-    sn.cell.set_offset(h5.attr_double(g, "offset"));
-    sn.grains.resize(h5.read_doubles(g + "/r").size());
-    sn.grains.x = h5.read_doubles(g + "/x");
-    sn.grains.y = h5.read_doubles(g + "/y");
-    sn.grains.vx = h5.read_doubles(g + "/vx");
-    sn.grains.vy = h5.read_doubles(g + "/vy");
-    sn.grains.w = h5.read_doubles(g + "/w");
-    sn.grains.r = h5.read_doubles(g + "/r");
-    set_mass_and_inertia(sn.grains);
-    r.snapshots.push_back(std::move(sn));
-  }
+  r.snapshots = read_snapshots(h5, "/snapshots");
   return r;
 }
 

@@ -7,8 +7,17 @@
 #include <string>
 
 #include "app/shear_point.hpp"
+#include "io/h5file.hpp"
 
 namespace cdrheo::app {
+
+// Pieces shared with checkpoints.
+void write_grains(io::H5Writer& h5, const std::string& group, const Grains& g);
+Grains read_grains(const io::H5Reader& h5, const std::string& group);
+void write_series(io::H5Writer& h5, const std::string& group, const ShearSeries& s);
+ShearSeries read_series(const io::H5Reader& h5, const std::string& group);
+void write_snapshots(io::H5Writer& h5, const std::string& group, const std::vector<Snapshot>& snaps);
+std::vector<Snapshot> read_snapshots(const io::H5Reader& h5, const std::string& group);
 
 // Canonical text of every input that changes the result, plus the code version.
 std::string point_key(const ShearPoint& pt);

@@ -28,7 +28,14 @@ bool run_or_load_point(const ShearPoint& pt, const std::string& cache_dir, bool 
   }
   char label[64];
   std::snprintf(label, sizeof label, "nu=%.3f mu=%.2f", pt.nu, pt.shear.mu);
-  out = run_shear_point(pt, label, quiet);
+  // A killed sweep resumes each point from its checkpoint beside the cache file.
+  RunControl ctl;
+  ctl.checkpoint = path + ".ckpt";
+  {
+    std::lock_guard<std::mutex> lock(h5_mutex);
+    std::filesystem::create_directories(cache_dir);
+  }
+  out = run_shear_point(pt, label, quiet, ctl);
   std::lock_guard<std::mutex> lock(h5_mutex);
   std::filesystem::create_directories(cache_dir);
   save_point(path, out);

@@ -29,6 +29,25 @@ class VerletList {
   void note_step(const Grains& g, double dt, double strain_increment);
   bool needs_rebuild() const;
 
+  // Everything that decides the next rebuild, for checkpoints.
+  struct State {
+    double cutoff = 0;
+    std::vector<std::uint64_t> pairs;
+    std::vector<double> ux, uy;
+    double max_disp2 = 0, strain_since_build = 0;
+    long builds = 0;
+  };
+  State state() const { return {cutoff_, pairs_, ux_, uy_, max_disp2_, strain_since_build_, builds_}; }
+  void restore(State s) {
+    cutoff_ = s.cutoff;
+    pairs_ = std::move(s.pairs);
+    ux_ = std::move(s.ux);
+    uy_ = std::move(s.uy);
+    max_disp2_ = s.max_disp2;
+    strain_since_build_ = s.strain_since_build;
+    builds_ = s.builds;
+  }
+
  private:
   double skin_;
   double cutoff_ = 0.0;  // largest centre distance of a listed pair: 2 r_max + skin

@@ -37,6 +37,22 @@ class ShearSampler {
   const ShearSeries& series() const { return s_; }
   double initial_ke() const { return ke0_; }
 
+  // Checkpoints are taken between rows, where only the running totals matter.
+  struct State {
+    ShearSeries series;
+    double e_injected = 0, e_dissipated = 0, e_stress = 0, ke0 = 0;
+  };
+  bool at_row_boundary() const { return count_ == 0; }
+  State state() const { return {s_, e_in_, e_diss_, e_stress_, ke0_}; }
+  void restore(State st) {
+    s_ = std::move(st.series);
+    e_in_ = st.e_injected;
+    e_diss_ = st.e_dissipated;
+    e_stress_ = st.e_stress;
+    ke0_ = st.ke0;
+    count_ = 0;
+  }
+
  private:
   void flush();
   SimpleShear& sim_;

@@ -41,6 +41,28 @@ void SimpleShear::step() {
   ++steps_;
 }
 
+ShearState SimpleShear::save_state() const {
+  return {steps_, cell_.L(), cell_.offset(), g_, c_.i, c_.j, c_.pn, c_.pt, verlet_.state()};
+}
+
+void SimpleShear::load_state(const ShearState& s) {
+  if (s.grains.size() != g_.size() || s.L != cell_.L())
+    throw Error("checkpoint holds " + std::to_string(s.grains.size()) + " grains in a cell of side " +
+                std::to_string(s.L) + ", not this run's");
+  steps_ = s.steps;
+  cell_.set_offset(s.offset);
+  g_ = s.grains;
+  set_mass_and_inertia(g_);
+  c_ = ContactSet{};
+  c_.resize(s.ci.size());
+  c_.i = s.ci;
+  c_.j = s.cj;
+  c_.pn = s.pn;
+  c_.pt = s.pt;
+  prepare_delassus(c_, g_, frictional());
+  verlet_.restore(s.verlet);
+}
+
 void SimpleShear::update_contacts() {
   if (verlet_.needs_rebuild()) rebuild_contacts();
   contact_geometry();

@@ -47,11 +47,27 @@ struct StepReport {
   double dissipated = 0.0;       // -sum P.(u_free + u_end)/2
 };
 
+// The complete dynamical state between two steps (the run draws no random
+// numbers after the packing), for checkpoints: continuing from it is
+// bit-identical to never having stopped.
+struct ShearState {
+  std::int64_t steps = 0;
+  double L = 0, offset = 0;
+  Grains grains;
+  std::vector<std::uint32_t> ci, cj;  // contacts, for their warm-start impulses
+  std::vector<double> pn, pt;
+  VerletList::State verlet;
+};
+
 class SimpleShear {
  public:
   SimpleShear(const ShearParams& p, Grains grains, LeesEdwardsCell cell);
 
   void step();
+
+  ShearState save_state() const;
+  // Replaces the dynamical state; the parameters stay those of the constructor.
+  void load_state(const ShearState& s);
 
   // Observers: cheap switches so a driver pays only for what it asks for.
   void enable_stress(bool on) { want_stress_ = on; }
