@@ -39,11 +39,13 @@ void FigureOutput::golden_exact(const std::string& key, double value, double rel
   golden(key, value, rel_tol, 0.0, "exact trajectory; " + why);
 }
 
-void FigureOutput::golden_steady(const std::string& key, const measure::MeanError& me, double k) {
-  char why[200];
-  std::snprintf(why, sizeof why, "steady mean of %zu samples; tol = %g x block-averaging SE (SE = %.3g)", me.n, k,
-                me.error);
-  golden(key, me.mean, 0.0, k * me.error, why);
+void FigureOutput::golden_steady(const std::string& key, const measure::MeanError& me) {
+  constexpr double k = 4.0, inflation = 3.0;
+  char why[240];
+  std::snprintf(why, sizeof why,
+                "steady mean of %zu samples; tol = 4 x (3 x block SE = %.3g): replicas scatter 3x the block SE (measured)",
+                me.n, inflation * me.error);
+  golden(key, me.mean, 0.0, k * inflation * me.error, why);
 }
 
 int FigureOutput::finish(double wall_seconds) {

@@ -34,8 +34,12 @@ class FigureOutput {
   // A value from a short exact trajectory: deterministic, so only round-off
   // (amplified by the chaotic dynamics over the window) may change it.
   void golden_exact(const std::string& key, double value, double rel_tol, const std::string& why);
-  // A steady-state mean: tolerance k standard errors (block averaging).
-  void golden_steady(const std::string& key, const measure::MeanError& me, double k = 4.0);
+  // A steady-state mean: tolerance 4 standard errors, the block-averaging
+  // error inflated by 3. Measured: independent runs of the quick presets
+  // (other seeds or solver settings, N = 400, nu = 0.79) scatter 3x more
+  // than the blocking error of one run says: the runs are too short for the
+  // blocking to reach its plateau near jamming.
+  void golden_steady(const std::string& key, const measure::MeanError& me);
 
   // Writes golden_candidate.golden and timing.txt, moves every staged file
   // into dir(), then runs <figure_dir>/plot.gp

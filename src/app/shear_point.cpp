@@ -186,6 +186,7 @@ void write_shear_point(io::H5Writer& h5, const std::string& group, const ShearPo
   h5.attr(par, "tol", pt.shear.tol);
   h5.attr(par, "max_sweeps", static_cast<std::int64_t>(pt.shear.max_sweeps));
   h5.attr(par, "skin", pt.shear.skin);
+  h5.attr(par, "relax", pt.shear.relax);
   h5.attr(par, "strain", pt.strain);
   h5.attr(par, "avg_from", pt.avg_from);
   h5.attr(par, "sample_every", static_cast<std::int64_t>(pt.sample_every));

@@ -98,10 +98,10 @@ std::string point_key(const ShearPoint& pt) {
   const ShearParams& s = pt.shear;
   std::snprintf(buf, sizeof buf,
                 "cdrheo-shear-point v2; N=%zu nu=%.17g strain=%.17g avg_from=%.17g sample_every=%d seed=%llu "
-                "energy=%d snapshots=%d gamma_dot=%.17g dstrain=%.17g mu=%.17g tol=%.17g max_sweeps=%d skin=%.17g "
+                "energy=%d snapshots=%d gamma_dot=%.17g dstrain=%.17g mu=%.17g tol=%.17g max_sweeps=%d relax=%.17g skin=%.17g "
                 "mean_radius=%.17g relative_width=%.17g; code=%s",
                 pt.n, pt.nu, pt.strain, pt.avg_from, pt.sample_every, static_cast<unsigned long long>(pt.seed),
-                pt.energy ? 1 : 0, pt.snapshots, s.gamma_dot, s.dstrain, s.mu, s.tol, s.max_sweeps, s.skin,
+                pt.energy ? 1 : 0, pt.snapshots, s.gamma_dot, s.dstrain, s.mu, s.tol, s.max_sweeps, s.relax, s.skin,
                 pt.material.mean_radius, pt.material.relative_width, io::code_version().c_str());
   return buf;
 }
@@ -137,6 +137,7 @@ ShearPointResult load_point(const std::string& path) {
   pt.shear.tol = pd("tol");
   pt.shear.max_sweeps = static_cast<int>(pi("max_sweeps"));
   pt.shear.skin = pd("skin");
+  pt.shear.relax = pd("relax");
   pt.strain = pd("strain");
   pt.avg_from = pd("avg_from");
   pt.sample_every = static_cast<int>(pi("sample_every"));

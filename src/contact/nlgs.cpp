@@ -38,7 +38,8 @@ void apply_impulses(const ContactSet& c, Grains& g, bool friction) {
 namespace {
 
 template <bool Friction>
-SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& p) {
+SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& p, double om, int first_sweep,
+                                  int last_sweep) {
   const std::size_t nc = c.size();
   const std::uint32_t* ci = c.i.data();
   const std::uint32_t* cj = c.j.data();
@@ -60,7 +61,7 @@ SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& 
 
   SolveResult res;
   res.converged = false;
-  for (int sweep = 1; sweep <= p.max_sweeps; ++sweep) {
+  for (int sweep = first_sweep; sweep <= last_sweep; ++sweep) {
     double sum_dp = 0.0, sum_p = 0.0;
     for (std::size_t k = 0; k < nc; ++k) {
       const std::uint32_t a = ci[k], b = cj[k];
@@ -68,14 +69,14 @@ SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& 
       const double dvx = vx[b] - vx[a], dvy = vy[b] - vy[a];
       const double un = dvx * nx + dvy * ny + bn[k];
       const double pn_old = pn[k];
-      const double pn_new = std::max(0.0, pn_old - un * iwn[k]);
+      const double pn_new = std::max(0.0, pn_old - om * un * iwn[k]);
       const double dpn = pn_new - pn_old;
       double dpx = dpn * nx, dpy = dpn * ny;
       if constexpr (Friction) {
         const double ut = -dvx * ny + dvy * nx - w[a] * r[a] - w[b] * r[b] + bt[k];
         const double bound = mu * pn_new;
         const double pt_old = pt[k];
-        const double pt_new = std::clamp(pt_old - ut * iwt[k], -bound, bound);
+        const double pt_new = std::clamp(pt_old - om * ut * iwt[k], -bound, bound);
         const double dpt = pt_new - pt_old;
         pt[k] = pt_new;
         dpx -= dpt * ny;
@@ -103,11 +104,23 @@ SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& 
   return res;
 }
 
+template <bool Friction>
+SolveResult solve(ContactSet& c, Grains& g, const SolverParams& p) {
+  if (p.relax == 1.0) return sweep_until_converged<Friction>(c, g, p, 1.0, 1, p.max_sweeps);
+  // Over-relaxation speeds up the usual step but can cycle on a hard one
+  // (seen with friction): after a quarter of the cap, finish with plain
+  // Gauss-Seidel from where it got to. Deterministic either way.
+  const int relaxed = std::max(1, p.max_sweeps / 4);
+  SolveResult r = sweep_until_converged<Friction>(c, g, p, p.relax, 1, relaxed);
+  if (r.converged || relaxed >= p.max_sweeps) return r;
+  return sweep_until_converged<Friction>(c, g, p, 1.0, relaxed + 1, p.max_sweeps);
+}
+
 }  // namespace
 
 SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p) {
   if (c.size() == 0) return {};
-  return p.mu > 0 ? sweep_until_converged<true>(c, g, p) : sweep_until_converged<false>(c, g, p);
+  return p.mu > 0 ? solve<true>(c, g, p) : solve<false>(c, g, p);
 }
 
 }  // namespace cdrheo

@@ -21,6 +21,7 @@ struct SolverParams {
   double tol = 1e-4;     // relative impulse change per sweep
   int max_sweeps = 2000;
   double mu = 0.0;       // Coulomb friction coefficient
+  double relax = 1.0;    // over-relaxation of the local update (1 = plain Gauss-Seidel)
 };
 
 struct SolveResult {

@@ -15,6 +15,66 @@ std::uint64_t key(std::uint32_t a, std::uint32_t b) {
 
 }  // namespace
 
+// The cell-list search shared by both geometries. Cells are at least the
+// cutoff wide and tall, so every partner of grain a within the cutoff lies in
+// the 3 x 3 block of cells around it: rows cy-1..cy+1 (wrapped with the row
+// shift when periodic, dropped past the ends when open) and, in each row, the
+// (at most 3, deduplicated when the grid has fewer columns) columns that
+// cover [x_a - shift - cutoff, x_a - shift + cutoff].
+template <class Geometry>
+void VerletList::build_grid(const Grains& g, const Geometry& geo, const Grid& G) {
+  const std::size_t n = g.size();
+  auto consider = [&](std::uint32_t a, std::uint32_t b) {
+    const Separation s = geo.separation(g.x[a], g.y[a], g.x[b], g.y[b]);
+    const double d = std::sqrt(s.dx * s.dx + s.dy * s.dy);
+    if (d - g.r[a] - g.r[b] < skin_) pairs_.push_back(a < b ? key(a, b) : key(b, a));
+  };
+  const int ncx = G.ncx, ncy = G.ncy;
+  std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(ncx) * ncy);
+  auto col_of = [&](double v) { return std::clamp(static_cast<int>((v - G.x0) / G.csx), 0, ncx - 1); };
+  auto row_of = [&](double v) { return std::clamp(static_cast<int>((v - G.y0) / G.csy), 0, ncy - 1); };
+  for (std::uint32_t a = 0; a < n; ++a) cells[row_of(g.y[a]) * ncx + col_of(g.x[a])].push_back(a);
+  for (std::uint32_t a = 0; a < n; ++a) {
+    const int cy = row_of(g.y[a]);
+    for (int dyc = -1; dyc <= 1; ++dyc) {
+      int row = cy + dyc;
+      // Rows seen across the top (bottom) boundary are images shifted by
+      // +row_shift (-row_shift): look where the shifted grains can be.
+      double shift = 0.0;
+      if (row >= ncy) {
+        if (!G.periodic_y) continue;
+        row -= ncy;
+        shift = G.row_shift;
+      }
+      if (row < 0) {
+        if (!G.periodic_y) continue;
+        row += ncy;
+        shift = -G.row_shift;
+      }
+      const double xlo = g.x[a] - shift - cutoff_;
+      const int c0 = static_cast<int>(std::floor((xlo - G.x0) / G.csx));
+      int seen[3];
+      int nseen = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int col = ((c0 + k) % ncx + ncx) % ncx;
+        if (std::find(seen, seen + nseen, col) != seen + nseen) continue;
+        seen[nseen++] = col;
+        for (std::uint32_t b : cells[row * ncx + col])
+          if (b > a) consider(a, b);
+      }
+    }
+  }
+}
+
+void VerletList::reset_motion(std::size_t n) {
+  std::sort(pairs_.begin(), pairs_.end());
+  ux_.assign(n, 0.0);
+  uy_.assign(n, 0.0);
+  max_disp2_ = 0.0;
+  strain_since_build_ = 0.0;
+  ++builds_;
+}
+
 void VerletList::build(const Grains& g, const LeesEdwardsCell& cell) {
   const std::size_t n = g.size();
   const double r_max = n ? *std::max_element(g.r.begin(), g.r.end()) : 0.0;
@@ -25,50 +85,56 @@ void VerletList::build(const Grains& g, const LeesEdwardsCell& cell) {
                 std::to_string(2 * cutoff_) + " (2 x (largest diameter + skin)); use more grains");
 
   pairs_.clear();
-  auto consider = [&](std::uint32_t a, std::uint32_t b) {
-    const Separation s = cell.separation(g.x[a], g.y[a], g.x[b], g.y[b]);
-    const double d = std::sqrt(s.dx * s.dx + s.dy * s.dy);
-    if (d - g.r[a] - g.r[b] < skin_) pairs_.push_back(a < b ? key(a, b) : key(b, a));
-  };
-
   const int nc = static_cast<int>(std::floor(L / cutoff_));
   if (nc < 3) {  // small cells: all pairs
     for (std::uint32_t a = 0; a < n; ++a)
-      for (std::uint32_t b = a + 1; b < n; ++b) consider(a, b);
-  } else {
-    const double cs = L / nc;
-    std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(nc) * nc);
-    auto cell_of = [&](double v) { return std::clamp(static_cast<int>((v + L / 2) / cs), 0, nc - 1); };
-    for (std::uint32_t a = 0; a < n; ++a) cells[cell_of(g.y[a]) * nc + cell_of(g.x[a])].push_back(a);
-    for (std::uint32_t a = 0; a < n; ++a) {
-      const int cy = cell_of(g.y[a]);
-      for (int dyc = -1; dyc <= 1; ++dyc) {
-        int row = cy + dyc;
-        // Rows seen across the top (bottom) boundary are images shifted by
-        // +offset (-offset): look where the shifted grains can be.
-        double shift = 0.0;
-        if (row >= nc) { row -= nc; shift = cell.offset(); }
-        if (row < 0) { row += nc; shift = -cell.offset(); }
-        const double xlo = g.x[a] - shift - cutoff_;
-        const int c0 = static_cast<int>(std::floor((xlo + L / 2) / cs));
-        int seen[3];
-        int nseen = 0;
-        for (int k = 0; k < 3; ++k) {
-          const int col = ((c0 + k) % nc + nc) % nc;
-          if (std::find(seen, seen + nseen, col) != seen + nseen) continue;
-          seen[nseen++] = col;
-          for (std::uint32_t b : cells[row * nc + col])
-            if (b > a) consider(a, b);
-        }
+      for (std::uint32_t b = a + 1; b < n; ++b) {
+        const Separation s = cell.separation(g.x[a], g.y[a], g.x[b], g.y[b]);
+        const double d = std::sqrt(s.dx * s.dx + s.dy * s.dy);
+        if (d - g.r[a] - g.r[b] < skin_) pairs_.push_back(key(a, b));
       }
-    }
+  } else {
+    // Square grid over the primitive cell [-L/2, L/2)^2, rows periodic, the
+    // rows across the top shifted by the image offset.
+    Grid grid;
+    grid.ncx = grid.ncy = nc;
+    grid.x0 = grid.y0 = -L / 2;
+    grid.csx = grid.csy = L / nc;
+    grid.periodic_y = true;
+    grid.row_shift = cell.offset();
+    build_grid(g, cell, grid);
   }
-  std::sort(pairs_.begin(), pairs_.end());
-  ux_.assign(n, 0.0);
-  uy_.assign(n, 0.0);
-  max_disp2_ = 0.0;
-  strain_since_build_ = 0.0;
-  ++builds_;
+  reset_motion(n);
+}
+
+void VerletList::build(const Grains& g, const PeriodicStrip& strip) {
+  const std::size_t n = g.size();
+  const double r_max = n ? *std::max_element(g.r.begin(), g.r.end()) : 0.0;
+  cutoff_ = 2.0 * r_max + skin_;
+  const double Lx = strip.Lx();
+  if (n > 1 && cutoff_ >= Lx / 2)
+    throw Error("strip of width " + std::to_string(Lx) + " is too narrow for its grains: it must exceed " +
+                std::to_string(2 * cutoff_) + " (2 x (largest diameter + skin))");
+  pairs_.clear();
+  if (n > 1) {
+    const auto [ylo, yhi] = std::minmax_element(g.y.begin(), g.y.end());
+    const double span = *yhi - *ylo;
+    if (!(span / cutoff_ < 1e7))
+      throw Error("grains spread over a height of " + std::to_string(span) +
+                  ": a grain has escaped (is the time step far too large?)");
+    // Columns over [0, Lx), at least `cutoff` wide; rows from the lowest
+    // grain up, exactly `cutoff` tall (the top row takes the rest), open.
+    Grid grid;
+    grid.ncx = std::max(1, static_cast<int>(std::floor(Lx / cutoff_)));
+    grid.csx = Lx / grid.ncx;
+    grid.x0 = 0.0;
+    grid.y0 = *ylo;
+    grid.csy = cutoff_;
+    grid.ncy = std::max(1, static_cast<int>(std::floor(span / cutoff_)));
+    grid.periodic_y = false;
+    build_grid(g, strip, grid);
+  }
+  reset_motion(n);
 }
 
 void VerletList::note_step(const Grains& g, double dt, double strain_increment) {

@@ -21,6 +21,7 @@ SimpleShear::SimpleShear(const ShearParams& p, Grains grains, LeesEdwardsCell ce
   solver_.tol = p_.tol;
   solver_.max_sweeps = p_.max_sweeps;
   solver_.mu = p_.mu;
+  solver_.relax = p_.relax;
   if (!frictional()) std::fill(g_.w.begin(), g_.w.end(), 0.0);
 }
 

@@ -29,6 +29,7 @@ struct ShearParams {
   double mu = 0.0;
   double tol = 1e-4;         // NLGS relative tolerance
   int max_sweeps = 2000;
+  double relax = 1.5;        // NLGS over-relaxation (bench/nlgs_bench: 2.7x fewer sweeps, 4x smaller error than 1.0)
   double skin = 0.14;        // Verlet skin, length units (0.1 <D>)
 };
 

@@ -1,0 +1,162 @@
+#pragma once
+// Flow down a rough incline (DESIGN.md section 4), integrated by Contact
+// Dynamics. The frame is the incline's: x along the base (periodic, width
+// Lx, PeriodicStrip), y normal to it; gravity g (sin theta, -cos theta).
+// The base is a row of FIXED grains (inv_m = inv_I = 0, zero velocity)
+// centred on y = 0: the solver needs no special case, an infinite mass takes
+// no velocity change. No Lees-Edwards images and no SLLOD term: velocities
+// are the plain lab-frame velocities of the incline frame.
+//
+// Units: lengths in the paper's units (<R> = 0.7, <D> = 1.4), g = 1 (|g| is
+// a parameter, 1 by default), so time is in sqrt(length / g); the natural
+// time sqrt(<D>/g) is 1.1832 of these units. The hard-disk dynamics has no
+// other scale, so every dimensionless result is independent of g.
+//
+// One step, as named stages:
+//   1. update_contacts  Verlet list (rebuilt when needed; pairs of two fixed
+//                       grains dropped), geometry, bias_n = gap/dt, bias_t = 0
+//   2. free_flight      v += dt g for the mobile grains (exact: no other force)
+//   3. warm_start       last step's impulses of persisting contacts
+//   4. solve            NLGS (src/contact/nlgs.hpp, unchanged)
+//   5. observe          optional observer: positions at the start of the step,
+//                       this step's impulses and end-of-step velocities
+//   6. integrate        x += dt v, wrap in x
+// mu = 0 takes the frictionless path: no tangential impulse, no rotation.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "contact/contact_set.hpp"
+#include "contact/nlgs.hpp"
+#include "contact/verlet_list.hpp"
+#include "core/grains.hpp"
+#include "core/material.hpp"
+#include "core/periodic_strip.hpp"
+
+namespace cdrheo {
+
+struct InclineParams {
+  double theta_deg = 0.0;  // tilt of the base; gravity g (sin theta, -cos theta)
+  double g = 1.0;          // |g|, length / time^2
+  double dt = 2e-3;        // time step, sqrt(length/g)
+  double mu = 0.0;         // Coulomb friction between grains (and with the base)
+  double tol = 1e-4;       // NLGS relative tolerance
+  int max_sweeps = 2000;
+  double relax = 1.0;      // NLGS over-relaxation (1 = plain Gauss-Seidel)
+  double skin = 0.14;      // Verlet skin, length (0.1 <D>)
+};
+
+// Throws cdrheo::Error naming the first bad parameter.
+void check_incline_params(const InclineParams& p);
+
+struct InclineStepReport {
+  int sweeps = 0;
+  bool converged = true;
+  double residual = 0.0;
+  double min_gap = 0.0;      // most negative gap at the start of the step
+  std::size_t contacts = 0;  // pairs in the solver
+  std::size_t active = 0;    // with P_n > 0 after the solve
+  bool rebuilt = false;      // the Verlet list was rebuilt this step
+};
+
+class Incline {
+ public:
+  // Grains with inv_m == 0 are fixed: they must also have inv_I == 0; their
+  // velocities are set to zero. Positions are wrapped into the strip.
+  Incline(const InclineParams& p, Grains grains, PeriodicStrip strip);
+
+  // Tilts the base: gravity becomes g (sin theta, -cos theta).
+  void set_angle_deg(double theta_deg);
+
+  void step();
+
+  // Called in stage 5 of every step (empty: none). See the header comment
+  // for which state it sees.
+  using Observer = std::function<void(const Incline&)>;
+  void set_observer(Observer obs) { observer_ = std::move(obs); }
+
+  const InclineParams& params() const { return p_; }
+  const Grains& grains() const { return g_; }
+  Grains& grains_mut() { return g_; }
+  const ContactSet& contacts() const { return c_; }
+  const PeriodicStrip& strip() const { return strip_; }
+  const VerletList& verlet() const { return verlet_; }
+  const InclineStepReport& last() const { return last_; }
+  bool frictional() const { return p_.mu > 0; }
+  bool fixed(std::size_t k) const { return g_.inv_m[k] == 0.0; }
+  std::size_t n_fixed() const { return n_fixed_; }
+  std::size_t n_mobile() const { return g_.size() - n_fixed_; }
+
+  double dt() const { return p_.dt; }
+  double gx() const { return gx_; }
+  double gy() const { return gy_; }
+  std::int64_t steps() const { return steps_; }
+  double time() const { return static_cast<double>(steps_) * p_.dt; }
+
+  // Kinetic energy (translation, plus rotation when frictional) and flow
+  // rate per unit width Q = sum_i pi r_i^2 v_x,i / Lx (area flux) of the
+  // mobile grains.
+  double kinetic_energy() const;
+  double flow_rate() const;
+
+ private:
+  void update_contacts();
+  void rebuild_contacts();
+  void contact_geometry();
+  void free_flight();
+  void solve();
+  void integrate();
+
+  InclineParams p_;
+  Grains g_;
+  PeriodicStrip strip_;
+  VerletList verlet_;
+  ContactSet c_;
+  SolverParams solver_;
+  double gx_ = 0, gy_ = -1;
+  std::size_t n_fixed_ = 0;
+  std::int64_t steps_ = 0;
+  InclineStepReport last_;
+  Observer observer_;
+};
+
+// ---- Building a pile ---------------------------------------------------------
+
+struct PileOptions {
+  double Lx_D = 20.0;          // strip width, mean diameters
+  double H_D = 50.0;           // target height, mean diameters
+  double nu_fill = 0.80;       // packing fraction that turns H into a grain count
+  double insert_fraction = 0.30;  // packing fraction of the random insertion column
+  double ke_rest = 1e-10;      // settled: KE per mobile grain < ke_rest * <m> g <D>
+  double max_settle_time = 0;  // 0: automatic (50 free-fall times of the column)
+};
+
+// A row of touching fixed grains centred on y = 0 spanning [0, Lx) exactly:
+// n - 1 radii from the material's distribution, the last one closing the
+// period (redrawn until it falls inside the distribution too). n = round(Lx / <D>).
+Grains make_rough_base(double Lx, const Material& mat, Rng& rng);
+
+struct PileInfo {
+  std::size_t n_mobile = 0, n_fixed = 0;
+  double Lx = 0;
+  double column_height = 0;  // height of the insertion column, length
+  double settle_time = 0;    // time to rest under gravity normal to the base
+  std::int64_t settle_steps = 0;
+  double ke_final = 0;       // KE per mobile grain / (<m> g <D>) at rest
+  double height = 0;         // mobile area / (Lx nu_fill) ... see surface_height()
+  double max_overlap = 0;    // largest overlap during the settling, length
+};
+
+// Base, random insertion of n mobile grains (seeded) in a dilute column above
+// it, then Contact Dynamics at theta = 0 until the kinetic energy is tiny.
+// Mobile grains are numbered from the top down (the NLGS sweep then carries
+// the weight down the pile in one pass), the fixed grains last. Throws
+// cdrheo::Error when the pile does not come to rest within the time limit.
+Incline make_settled_pile(const PileOptions& opt, const InclineParams& params, const Material& mat,
+                          std::uint64_t seed, PileInfo* info = nullptr);
+
+// Number of mobile grains that make a layer of height H_D mean diameters at
+// packing fraction nu_fill over a width Lx_D mean diameters.
+std::size_t pile_grain_count(const PileOptions& opt, const Material& mat);
+
+}  // namespace cdrheo
