@@ -9,9 +9,12 @@ jobs=${JOBS:-2}
 top=$(cd "$(dirname "$0")/.." && pwd)
 mapfile -t drivers < <(find "$build" -maxdepth 1 -type f -executable -name 'fig[0-9][0-9]_*' | sort)
 if [ ${#drivers[@]} -eq 0 ]; then echo "run_figures: no figure drivers in $build" >&2; exit 1; fi
+# Cores are shared out among the drivers that run at once (spinning solver
+# threads on an oversubscribed machine would slow everything down).
+threads=$(( $(nproc) / jobs )); [ "$threads" -ge 1 ] || threads=1
 start=$(date +%s)
 printf '%s\n' "${drivers[@]}" | xargs -P "$jobs" -I{} sh -c \
-  'name=$(basename "$1"); "$1" --preset "$2" --out "$3/out/$name" --quiet || { echo "run_figures: $name failed" >&2; exit 255; }' \
-  _ {} "$preset" "$top"
+  'name=$(basename "$1"); "$1" --preset "$2" --out "$3/out/$name" --threads "$4" --quiet || { echo "run_figures: $name failed" >&2; exit 255; }' \
+  _ {} "$preset" "$top" "$threads"
 echo "figures ($preset preset) done in $(( $(date +%s) - start )) s:"
 for d in "${drivers[@]}"; do n=$(basename "$d"); ls "$top/out/$n/$n.png" 2>/dev/null || echo "  missing: $n.png"; done

@@ -21,7 +21,7 @@ std::vector<std::int64_t> keys(const std::vector<std::uint64_t>& v) { return {v.
 
 void save_checkpoint(const std::string& path, const ShearCheckpoint& c) {
   io::H5Writer h5(path);
-  h5.attr("/", "format", std::string("cdrheo shear checkpoint v1"));
+  h5.attr("/", "format", std::string("cdrheo shear checkpoint v2"));
   h5.attr("/", "cache_key", c.key);
   h5.attr("/", "code_version", io::code_version());
   const ShearState& s = c.sim;
@@ -33,6 +33,8 @@ void save_checkpoint(const std::string& path, const ShearCheckpoint& c) {
   h5.dataset("/state/contacts/j", widen(s.cj));
   h5.dataset("/state/contacts/pn", s.pn);
   h5.dataset("/state/contacts/pt", s.pt);
+  h5.dataset("/state/contacts/class_begin", std::vector<std::int64_t>(s.class_begin.begin(), s.class_begin.end()));
+  h5.dataset("/state/contacts/phase_begin", std::vector<std::int64_t>(s.phase_begin.begin(), s.phase_begin.end()));
   h5.attr("/state/verlet", "cutoff", s.verlet.cutoff);
   h5.attr("/state/verlet", "max_disp2", s.verlet.max_disp2);
   h5.attr("/state/verlet", "strain_since_build", s.verlet.strain_since_build);
@@ -55,7 +57,7 @@ void save_checkpoint(const std::string& path, const ShearCheckpoint& c) {
 
 ShearCheckpoint load_checkpoint(const std::string& path) {
   io::H5Reader h5(path);
-  if (!h5.has_attr("/", "format") || h5.attr_string("/", "format") != "cdrheo shear checkpoint v1")
+  if (!h5.has_attr("/", "format") || h5.attr_string("/", "format") != "cdrheo shear checkpoint v2")
     throw Error("'" + path + "' is not a cdrheo shear checkpoint");
   ShearCheckpoint c;
   c.key = h5.attr_string("/", "cache_key");
@@ -68,6 +70,8 @@ ShearCheckpoint load_checkpoint(const std::string& path) {
   s.cj = narrow(h5.read_ints("/state/contacts/j"));
   s.pn = h5.read_doubles("/state/contacts/pn");
   s.pt = h5.read_doubles("/state/contacts/pt");
+  for (auto v : h5.read_ints("/state/contacts/class_begin")) s.class_begin.push_back(static_cast<std::size_t>(v));
+  for (auto v : h5.read_ints("/state/contacts/phase_begin")) s.phase_begin.push_back(static_cast<std::size_t>(v));
   s.verlet.cutoff = h5.attr_double("/state/verlet", "cutoff");
   s.verlet.max_disp2 = h5.attr_double("/state/verlet", "max_disp2");
   s.verlet.strain_since_build = h5.attr_double("/state/verlet", "strain_since_build");
@@ -89,6 +93,9 @@ ShearCheckpoint load_checkpoint(const std::string& path) {
   if (s.ci.size() != s.cj.size() || s.pn.size() != s.ci.size() || s.pt.size() != s.ci.size() ||
       s.verlet.ux.size() != n || s.verlet.uy.size() != n)
     throw Error("'" + path + "' is a corrupt checkpoint (inconsistent array sizes)");
+  if (!s.class_begin.empty() && (s.class_begin.back() != s.ci.size() || s.phase_begin.empty() ||
+                                 s.phase_begin.back() + 1 != s.class_begin.size()))
+    throw Error("'" + path + "' is a corrupt checkpoint (inconsistent solver schedule)");
   for (std::size_t k = 0; k < s.ci.size(); ++k)
     if (s.ci[k] >= n || s.cj[k] >= n) throw Error("'" + path + "' is a corrupt checkpoint (contact index out of range)");
   return c;

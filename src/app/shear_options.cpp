@@ -40,6 +40,7 @@ void add_run_control_options(Cli& cli, RunControl& ctl) {
 
 void finish_shear_options(const CommonOptions& common, ShearPoint& pt) {
   pt.seed = common.seed;
+  pt.shear.threads = resolve_threads(common.threads);  // results do not depend on it
   if (pt.avg_from >= pt.strain)
     throw Error("--avg-from (" + std::to_string(pt.avg_from) + ") must be below --strain (" +
                 std::to_string(pt.strain) + ")");

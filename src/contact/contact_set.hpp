@@ -20,8 +20,16 @@ struct ContactSet {
   std::vector<double> bias_t;     // affine + streaming-rotation part of u_t
   std::vector<double> pn, pt;     // impulses (warm-started)
 
+  // Schedule for the parallel solver (contact/stripes.hpp): contacts grouped
+  // in classes [class_begin[k], class_begin[k+1]), and phases of classes
+  // [phase_begin[q], phase_begin[q+1]) that share no grain, so the classes of
+  // a phase can be swept at the same time. Empty: one class, serial.
+  std::vector<std::size_t> class_begin, phase_begin;
+
   std::size_t size() const { return i.size(); }
   void resize(std::size_t n) {
+    class_begin.clear();
+    phase_begin.clear();
     i.resize(n);
     j.resize(n);
     for (auto* v : {&nx, &ny, &dist, &gap, &dy, &inv_wn, &inv_wt, &bias_n, &bias_t, &pn, &pt})

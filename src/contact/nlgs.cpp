@@ -37,33 +37,25 @@ void apply_impulses(const ContactSet& c, Grains& g, bool friction) {
 
 namespace {
 
+// One Gauss-Seidel pass over contacts [begin, end) with the exact local
+// solution; returns sum |dP| and sum |P| of the pass.
 template <bool Friction>
-SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& p, double om, int first_sweep,
-                                  int last_sweep) {
-  const std::size_t nc = c.size();
-  const std::uint32_t* ci = c.i.data();
-  const std::uint32_t* cj = c.j.data();
-  const double* nxs = c.nx.data();
-  const double* nys = c.ny.data();
-  const double* bn = c.bias_n.data();
-  const double* bt = c.bias_t.data();
-  const double* iwn = c.inv_wn.data();
-  const double* iwt = c.inv_wt.data();
-  double* pn = c.pn.data();
-  double* pt = c.pt.data();
-  double* vx = g.vx.data();
-  double* vy = g.vy.data();
-  double* w = g.w.data();
-  const double* r = g.r.data();
-  const double* im = g.inv_m.data();
-  const double* iI = g.inv_I.data();
-  const double mu = p.mu;
+struct Sweeper {
+  const std::uint32_t *ci, *cj;
+  const double *nxs, *nys, *bn, *bt, *iwn, *iwt;
+  double *pn, *pt, *vx, *vy, *w;
+  const double *r, *im, *iI;
+  double mu, om;
 
-  SolveResult res;
-  res.converged = false;
-  for (int sweep = first_sweep; sweep <= last_sweep; ++sweep) {
-    double sum_dp = 0.0, sum_p = 0.0;
-    for (std::size_t k = 0; k < nc; ++k) {
+  Sweeper(ContactSet& c, Grains& g, double mu_, double om_)
+      : ci(c.i.data()), cj(c.j.data()), nxs(c.nx.data()), nys(c.ny.data()), bn(c.bias_n.data()),
+        bt(c.bias_t.data()), iwn(c.inv_wn.data()), iwt(c.inv_wt.data()), pn(c.pn.data()), pt(c.pt.data()),
+        vx(g.vx.data()), vy(g.vy.data()), w(g.w.data()), r(g.r.data()), im(g.inv_m.data()), iI(g.inv_I.data()),
+        mu(mu_), om(om_) {}
+
+  void pass(std::size_t begin, std::size_t end, double& sum_dp, double& sum_p) const {
+    double sdp = 0.0, sp = 0.0;
+    for (std::size_t k = begin; k < end; ++k) {
       const std::uint32_t a = ci[k], b = cj[k];
       const double nx = nxs[k], ny = nys[k];
       const double dvx = vx[b] - vx[a], dvy = vy[b] - vy[a];
@@ -83,44 +75,85 @@ SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& 
         dpy += dpt * nx;
         w[a] -= r[a] * dpt * iI[a];
         w[b] -= r[b] * dpt * iI[b];
-        sum_dp += std::abs(dpt);
-        sum_p += std::abs(pt_new);
+        sdp += std::abs(dpt);
+        sp += std::abs(pt_new);
       }
       pn[k] = pn_new;
       vx[a] -= dpx * im[a];
       vy[a] -= dpy * im[a];
       vx[b] += dpx * im[b];
       vy[b] += dpy * im[b];
-      sum_dp += std::abs(dpn);
-      sum_p += pn_new;
+      sdp += std::abs(dpn);
+      sp += pn_new;
     }
-    res.sweeps = sweep;
-    res.residual = sum_p > 0 ? sum_dp / sum_p : 0.0;
-    if (sum_dp <= p.tol * sum_p) {
-      res.converged = true;
-      break;
+    sum_dp = sdp;
+    sum_p = sp;
+  }
+};
+
+// Sweeps [first, last]; the classes of the schedule in their fixed order,
+// those of one phase on several threads. The per-class sums are reduced in
+// class order, so the stopping decision is the same for any thread count.
+template <bool Friction>
+SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& p, double om, int first_sweep,
+                                  int last_sweep, WorkerPool* pool) {
+  const Sweeper<Friction> sw(c, g, p.mu, om);
+  std::vector<std::size_t> bounds = c.class_begin, phases = c.phase_begin;
+  if (bounds.empty()) {
+    bounds = {0, c.size()};
+    phases = {0, 1};
+  }
+  const std::size_t classes = bounds.size() - 1;
+  std::vector<double> dp(classes), pp(classes);
+  const unsigned nt = pool ? pool->size() : 1;
+  SolveResult res;
+  res.converged = false;
+  auto job = [&](unsigned tid) {
+    for (int sweep = first_sweep; sweep <= last_sweep; ++sweep) {
+      for (std::size_t q = 0; q + 1 < phases.size(); ++q) {
+        for (std::size_t k = phases[q] + tid; k < phases[q + 1]; k += nt) sw.pass(bounds[k], bounds[k + 1], dp[k], pp[k]);
+        if (pool) pool->barrier();
+      }
+      double sum_dp = 0.0, sum_p = 0.0;
+      for (std::size_t k = 0; k < classes; ++k) {
+        sum_dp += dp[k];
+        sum_p += pp[k];
+      }
+      const bool done = sum_dp <= p.tol * sum_p;
+      if (pool) pool->barrier();  // everyone has read dp/pp before the next sweep writes them
+      if (tid == 0) {
+        res.sweeps = sweep;
+        res.residual = sum_p > 0 ? sum_dp / sum_p : 0.0;
+        res.converged = done;
+      }
+      if (done) break;
     }
+  };
+  if (pool && nt > 1 && !c.class_begin.empty()) pool->run(job);
+  else {
+    pool = nullptr;
+    job(0);
   }
   return res;
 }
 
 template <bool Friction>
-SolveResult solve(ContactSet& c, Grains& g, const SolverParams& p) {
-  if (p.relax == 1.0) return sweep_until_converged<Friction>(c, g, p, 1.0, 1, p.max_sweeps);
+SolveResult solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* pool) {
+  if (p.relax == 1.0) return sweep_until_converged<Friction>(c, g, p, 1.0, 1, p.max_sweeps, pool);
   // Over-relaxation speeds up the usual step but can cycle on a hard one
   // (seen with friction): after a quarter of the cap, finish with plain
   // Gauss-Seidel from where it got to. Deterministic either way.
   const int relaxed = std::max(1, p.max_sweeps / 4);
-  SolveResult r = sweep_until_converged<Friction>(c, g, p, p.relax, 1, relaxed);
+  SolveResult r = sweep_until_converged<Friction>(c, g, p, p.relax, 1, relaxed, pool);
   if (r.converged || relaxed >= p.max_sweeps) return r;
-  return sweep_until_converged<Friction>(c, g, p, 1.0, relaxed + 1, p.max_sweeps);
+  return sweep_until_converged<Friction>(c, g, p, 1.0, relaxed + 1, p.max_sweeps, pool);
 }
 
 }  // namespace
 
-SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p) {
+SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* pool) {
   if (c.size() == 0) return {};
-  return p.mu > 0 ? solve<true>(c, g, p) : solve<false>(c, g, p);
+  return p.mu > 0 ? solve<true>(c, g, p, pool) : solve<false>(c, g, p, pool);
 }
 
 }  // namespace cdrheo

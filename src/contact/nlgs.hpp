@@ -14,6 +14,7 @@
 // tangential impulse and no rotation.
 #include "contact/contact_set.hpp"
 #include "core/grains.hpp"
+#include "core/worker_pool.hpp"
 
 namespace cdrheo {
 
@@ -36,7 +37,10 @@ void prepare_delassus(ContactSet& c, const Grains& g, bool friction);
 // Applies the stored impulses to the velocities (warm start).
 void apply_impulses(const ContactSet& c, Grains& g, bool friction);
 
-// Runs sweeps until converged or the cap; velocities and impulses updated in place.
-SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p);
+// Runs sweeps until converged or the cap; velocities and impulses updated in
+// place. With a pool and a stripe schedule in `c` (contact/stripes.hpp) the
+// classes of each phase are swept by several threads; the result is the
+// same bit for bit for any number of threads.
+SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* pool = nullptr);
 
 }  // namespace cdrheo

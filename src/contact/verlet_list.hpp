@@ -32,6 +32,7 @@ class VerletList {
   explicit VerletList(double skin = 0.1) : skin_(skin) {}
 
   double skin() const { return skin_; }
+  double cutoff() const { return cutoff_; }  // largest centre distance of a listed pair
   // Pairs (i < j), sorted by i then j, as 64-bit keys i << 32 | j.
   const std::vector<std::uint64_t>& pairs() const { return pairs_; }
   long builds() const { return builds_; }

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/material.hpp"
+#include "contact/stripes.hpp"
 
 namespace cdrheo {
 
@@ -22,6 +23,7 @@ SimpleShear::SimpleShear(const ShearParams& p, Grains grains, LeesEdwardsCell ce
   solver_.max_sweeps = p_.max_sweeps;
   solver_.mu = p_.mu;
   solver_.relax = p_.relax;
+  if (p_.threads > 1) pool_ = std::make_shared<WorkerPool>(p_.threads);
   if (!frictional()) std::fill(g_.w.begin(), g_.w.end(), 0.0);
 }
 
@@ -43,7 +45,8 @@ void SimpleShear::step() {
 }
 
 ShearState SimpleShear::save_state() const {
-  return {steps_, cell_.L(), cell_.offset(), g_, c_.i, c_.j, c_.pn, c_.pt, verlet_.state()};
+  return {steps_, cell_.L(), cell_.offset(), g_, c_.i, c_.j, c_.pn, c_.pt, c_.class_begin, c_.phase_begin,
+          verlet_.state()};
 }
 
 void SimpleShear::load_state(const ShearState& s) {
@@ -60,6 +63,8 @@ void SimpleShear::load_state(const ShearState& s) {
   c_.j = s.cj;
   c_.pn = s.pn;
   c_.pt = s.pt;
+  c_.class_begin = s.class_begin;
+  c_.phase_begin = s.phase_begin;
   prepare_delassus(c_, g_, frictional());
   verlet_.restore(s.verlet);
 }
@@ -69,26 +74,31 @@ void SimpleShear::update_contacts() {
   contact_geometry();
 }
 
-// New pair list; impulses of pairs that persist carry over (warm start).
+// New pair list; impulses of pairs that persist carry over (warm start);
+// then the contacts are put in the parallel solver's stripe order.
 void SimpleShear::rebuild_contacts() {
   verlet_.build(g_, cell_);
   const auto& pairs = verlet_.pairs();
+  std::vector<std::pair<std::uint64_t, std::size_t>> old(c_.size());
+  for (std::size_t k = 0; k < c_.size(); ++k)
+    old[k] = {(static_cast<std::uint64_t>(c_.i[k]) << 32) | c_.j[k], k};
+  std::sort(old.begin(), old.end());
   ContactSet fresh;
   fresh.resize(pairs.size());
-  std::size_t old = 0;
+  std::size_t o = 0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     fresh.i[k] = static_cast<std::uint32_t>(pairs[k] >> 32);
     fresh.j[k] = static_cast<std::uint32_t>(pairs[k] & 0xffffffffu);
     fresh.pn[k] = fresh.pt[k] = 0.0;
-    const std::uint64_t key = pairs[k];
-    while (old < c_.size() && ((static_cast<std::uint64_t>(c_.i[old]) << 32) | c_.j[old]) < key) ++old;
-    if (old < c_.size() && ((static_cast<std::uint64_t>(c_.i[old]) << 32) | c_.j[old]) == key) {
-      fresh.pn[k] = c_.pn[old];
-      fresh.pt[k] = c_.pt[old];
+    while (o < old.size() && old[o].first < pairs[k]) ++o;
+    if (o < old.size() && old[o].first == pairs[k]) {
+      fresh.pn[k] = c_.pn[old[o].second];
+      fresh.pt[k] = c_.pt[old[o].second];
     }
   }
   c_ = std::move(fresh);
   prepare_delassus(c_, g_, frictional());
+  schedule_by_stripes(c_, g_, cell_.L(), verlet_.cutoff());
 }
 
 void SimpleShear::contact_geometry() {
@@ -135,7 +145,7 @@ void SimpleShear::free_flight() {
 }
 
 void SimpleShear::solve() {
-  const SolveResult r = nlgs_solve(c_, g_, solver_);
+  const SolveResult r = nlgs_solve(c_, g_, solver_, pool_.get());
   last_.sweeps = r.sweeps;
   last_.converged = r.converged;
   last_.residual = r.residual;

@@ -13,12 +13,14 @@
 // changing gamma_dot changes nothing dimensionless; for gamma_dot a power of
 // two the run is bit-identical after scaling (tests/unit/test_invariance.cpp).
 #include <cstdint>
+#include <memory>
 
 #include "contact/contact_set.hpp"
 #include "contact/nlgs.hpp"
 #include "contact/verlet_list.hpp"
 #include "core/grains.hpp"
 #include "core/lees_edwards.hpp"
+#include "core/worker_pool.hpp"
 #include "measure/mechanics.hpp"
 
 namespace cdrheo {
@@ -31,6 +33,7 @@ struct ShearParams {
   int max_sweeps = 2000;
   double relax = 1.5;        // NLGS over-relaxation (bench/nlgs_bench: 2.7x fewer sweeps, 4x smaller error than 1.0)
   double skin = 0.14;        // Verlet skin, length units (0.1 <D>)
+  unsigned threads = 1;      // NLGS threads; results are the same for any number
 };
 
 // What one step did, for diagnostics and the energy ledger.
@@ -57,6 +60,7 @@ struct ShearState {
   Grains grains;
   std::vector<std::uint32_t> ci, cj;  // contacts, for their warm-start impulses
   std::vector<double> pn, pt;
+  std::vector<std::size_t> class_begin, phase_begin;  // the solver's schedule
   VerletList::State verlet;
 };
 
@@ -104,6 +108,7 @@ class SimpleShear {
   void energy_ledger();
 
   ShearParams p_;
+  std::shared_ptr<WorkerPool> pool_;  // shared by copies of a scene
   Grains g_;
   LeesEdwardsCell cell_;
   VerletList verlet_;
