@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `make bench`: wall seconds per unit strain at N = 2500, nu = 0.8, for
-# mu = 0 and mu = 0.4, at the default dt and tolerance. One line per case in
+# mu = 0 and mu = 0.4, at the default dt and tolerance, on 1 and 2 threads,
+# against plain Gauss-Seidel; and the solver's work-precision table. One line per case in
 # bench/results/shear_bench.txt (the file is rewritten each time).
 # Usage: bench/run.sh BUILD_DIR
 set -euo pipefail
@@ -10,8 +11,16 @@ mkdir -p "$top/bench/results"
 res="$top/bench/results/shear_bench.txt"
 rm -f "$res"
 grep -m1 'model name' /proc/cpuinfo | sed 's/^/# cpu: /' > "$res.cpu" || true
-"$build/shear_bench" --preset paper --mu 0 --strain 3 --avg-from 1 --out "$top/bench/results"
-"$build/shear_bench" --preset paper --mu 0.4 --strain 1.5 --avg-from 0.5 --out "$top/bench/results"
+for threads in 1 2; do
+  "$build/shear_bench" --preset paper --mu 0 --strain 3 --avg-from 1 --threads $threads --out "$top/bench/results"
+  "$build/shear_bench" --preset paper --mu 0.4 --strain 2 --avg-from 1 --threads $threads --out "$top/bench/results"
+done
+# Plain Gauss-Seidel, single thread: the baseline the defaults are measured against.
+"$build/shear_bench" --preset paper --mu 0 --strain 3 --avg-from 1 --threads 1 --relax 1 --out "$top/bench/results"
+"$build/shear_bench" --preset paper --mu 0.4 --strain 2 --avg-from 1 --threads 1 --relax 1 --out "$top/bench/results"
+# Solver work-precision on real steps (tolerance x over-relaxation).
+"$build/nlgs_bench" --nu 0.8 --mu 0 --states 10 > "$top/bench/results/nlgs_relax_mu0.txt"
+"$build/nlgs_bench" --nu 0.78 --mu 0.4 --states 6 > "$top/bench/results/nlgs_relax_mu0.4.txt"
 cat "$res.cpu" >> "$res"; rm -f "$res.cpu"
 echo "bench: results in $res"
 cat "$res"

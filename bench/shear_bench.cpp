@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
     const double wall_per_strain = r.wall_seconds / pt.strain;
     char line[1024];
     std::snprintf(line, sizeof line,
-                  "%zu %.3f %.2f %g %g %.4f %.1f %.3g %.3g %.4g %.3g %.4g %.3g %.4g %.3g",
-                  pt.n, pt.nu, pt.shear.mu, pt.shear.dstrain, pt.shear.tol, wall_per_strain,
+                  "%zu %.3f %.2f %g %g %g %u %.4f %.1f %.3g %.3g %.4g %.3g %.4g %.3g %.4g %.3g",
+                  pt.n, pt.nu, pt.shear.mu, pt.shear.dstrain, pt.shear.tol, pt.shear.relax, pt.shear.threads,
+                  wall_per_strain,
                   r.steady.at("sweeps").mean, r.capped_fraction, r.max_overlap_over_D,
                   r.steady.at("p_over_gd2").mean, r.steady.at("p_over_gd2").error,
                   r.steady.at("sigma_over_p").mean, r.steady.at("sigma_over_p").error,
@@ -53,7 +54,7 @@ int main(int argc, char** argv) {
         uname(&u);
         f << "# cdrheo shear benchmark, code " << io::code_version() << ", " << u.machine << " " << u.release << ", "
           << std::thread::hardware_concurrency() << " hardware threads\n"
-          << "# N nu mu dstrain tol wall_s_per_strain sweeps_per_step capped_fraction max_overlap_D "
+          << "# N nu mu dstrain tol relax threads wall_s_per_strain sweeps_per_step capped_fraction max_overlap_D "
              "p_gd2 p_gd2_err sigma_p sigma_p_err T_gd2 T_gd2_err\n";
       }
       f << line << "\n";
