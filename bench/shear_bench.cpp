@@ -4,6 +4,7 @@
 // Usage: shear_bench [--N 2500] [--nu 0.8] [--mu 0] [--strain 2] [--avg-from 1]
 //                    [--dstrain 1e-3] [--tol 1e-4] [--out DIR]
 // Appends one line to DIR/shear_bench.txt (default bench/results).
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sys/utsname.h>
@@ -18,6 +19,18 @@
 
 using namespace cdrheo;
 
+namespace {
+
+// 1 if every series value is finite (no NaN or infinity anywhere in the run).
+int all_finite(const app::ShearPointResult& r) {
+  for (const auto* c : r.series.columns())
+    for (double v : *c)
+      if (!std::isfinite(v)) return 0;
+  return 1;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   return app::run_main("shear_bench", argc, argv, [](app::Cli& cli) {
     auto& common = cli.common();
@@ -25,6 +38,7 @@ int main(int argc, char** argv) {
     app::ShearPoint pt;
     pt.energy = false;  // what a production run pays for
     add_shear_options(cli, pt);
+    cli.add_flag("--energy", pt.energy, "keep the energy ledger (closure column; costs two passes per step)");
     cli.on_preset([&pt](const std::string&) {
       pt.n = 2500;
       pt.strain = 2.0;
@@ -37,10 +51,11 @@ int main(int argc, char** argv) {
     const double wall_per_strain = r.wall_seconds / pt.strain;
     char line[1024];
     std::snprintf(line, sizeof line,
-                  "%zu %.3f %.2f %g %g %g %u %.4f %.1f %.3g %.3g %.4g %.3g %.4g %.3g %.4g %.3g",
-                  pt.n, pt.nu, pt.shear.mu, pt.shear.dstrain, pt.shear.tol, pt.shear.relax, pt.shear.threads,
-                  wall_per_strain,
-                  r.steady.at("sweeps").mean, r.capped_fraction, r.max_overlap_over_D,
+                  "%zu %.3f %.2f %g %g %g %g %u %.4f %.1f %.3g %.3g %.3g %.3g %d %d %.4g %.3g %.4g %.3g %.4g %.3g",
+                  pt.n, pt.nu, pt.shear.mu, pt.shear.gamma_dot, pt.shear.dstrain, pt.shear.tol, pt.shear.relax,
+                  pt.shear.threads, wall_per_strain, r.steady.at("sweeps").mean, r.capped_fraction,
+                  r.max_overlap_over_D, r.mean_overlap_over_D, pt.energy ? r.energy_closure : 0.0, all_finite(r),
+                  app::distrust_reason(r).empty() ? 1 : 0,
                   r.steady.at("p_over_gd2").mean, r.steady.at("p_over_gd2").error,
                   r.steady.at("sigma_over_p").mean, r.steady.at("sigma_over_p").error,
                   r.steady.at("T_over_gd2").mean, r.steady.at("T_over_gd2").error);
@@ -54,7 +69,8 @@ int main(int argc, char** argv) {
         uname(&u);
         f << "# cdrheo shear benchmark, code " << io::code_version() << ", " << u.machine << " " << u.release << ", "
           << std::thread::hardware_concurrency() << " hardware threads\n"
-          << "# N nu mu dstrain tol relax threads wall_s_per_strain sweeps_per_step capped_fraction max_overlap_D "
+          << "# N nu mu gamma_dot dstrain tol relax threads wall_s_per_strain sweeps_per_step capped_fraction "
+             "max_overlap_D mean_overlap_D energy_closure finite trusted "
              "p_gd2 p_gd2_err sigma_p sigma_p_err T_gd2 T_gd2_err\n";
       }
       f << line << "\n";

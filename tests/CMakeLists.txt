@@ -38,3 +38,9 @@ if(CDRHEO_BASH AND TARGET fig05_soverpandeoversqrtTvsshear)
   set_tests_properties(cli_harness_selftest PROPERTIES LABELS cli TIMEOUT 300)
 endif()
 # ---- end of command-line tests -----------------------------------------------
+
+# Fast subset of the stability stress table (`make stress` runs the full one).
+if(TARGET shear_bench)
+  add_test(NAME stress_fast COMMAND bash ${CMAKE_SOURCE_DIR}/bench/stress.sh ${CMAKE_BINARY_DIR} --fast)
+  set_tests_properties(stress_fast PROPERTIES LABELS stress TIMEOUT 600)
+endif()

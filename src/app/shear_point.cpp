@@ -133,6 +133,8 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   r.max_overlap_over_D = worst / pt.material.mean_diameter();
   r.series = sampler.series();
   const ShearSeries& s = r.series;
+  for (double m : s.mean_overlap) r.mean_overlap_over_D += m;
+  if (s.rows()) r.mean_overlap_over_D /= static_cast<double>(s.rows()) * pt.material.mean_diameter();
   const double gd = pt.shear.gamma_dot;
   r.alpha = alpha_series(s, gd, pt.nu, pt.material.mean_radius);
 
@@ -210,6 +212,7 @@ void write_shear_point(io::H5Writer& h5, const std::string& group, const ShearPo
   h5.attr(d, "steps", static_cast<std::int64_t>(r.steps));
   h5.attr(d, "capped_fraction", r.capped_fraction);
   h5.attr(d, "max_overlap_over_D", r.max_overlap_over_D);
+  h5.attr(d, "mean_overlap_over_D", r.mean_overlap_over_D);
   h5.attr(d, "energy_closure", r.energy_closure);
   h5.attr(d, "stress_closure", r.stress_closure);
 }

@@ -46,6 +46,7 @@ struct ShearPointResult {
   std::int64_t steps = 0;
   double capped_fraction = 0;
   double max_overlap_over_D = 0;  // largest overlap of the whole run / <D>
+  double mean_overlap_over_D = 0; // mean overlap of loaded contacts over the run / <D>
   double energy_closure = 0;      // (injected - dissipated - dKE) / injected, exact ledger
   double stress_closure = 0;      // (int sigma gd A dt - dissipated - dKE) / int sigma gd A dt
   double wall_seconds = 0, packing_seconds = 0;

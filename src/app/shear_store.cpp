@@ -97,7 +97,7 @@ std::string point_key(const ShearPoint& pt) {
   char buf[768];
   const ShearParams& s = pt.shear;
   std::snprintf(buf, sizeof buf,
-                "cdrheo-shear-point v2; N=%zu nu=%.17g strain=%.17g avg_from=%.17g sample_every=%d seed=%llu "
+                "cdrheo-shear-point v3; N=%zu nu=%.17g strain=%.17g avg_from=%.17g sample_every=%d seed=%llu "
                 "energy=%d snapshots=%d gamma_dot=%.17g dstrain=%.17g mu=%.17g tol=%.17g max_sweeps=%d relax=%.17g skin=%.17g "
                 "mean_radius=%.17g relative_width=%.17g; code=%s",
                 pt.n, pt.nu, pt.strain, pt.avg_from, pt.sample_every, static_cast<unsigned long long>(pt.seed),
@@ -161,6 +161,7 @@ ShearPointResult load_point(const std::string& path) {
   r.steps = h5.attr_int("/diagnostics", "steps");
   r.capped_fraction = h5.attr_double("/diagnostics", "capped_fraction");
   r.max_overlap_over_D = h5.attr_double("/diagnostics", "max_overlap_over_D");
+  r.mean_overlap_over_D = h5.attr_double("/diagnostics", "mean_overlap_over_D");
   r.energy_closure = h5.attr_double("/diagnostics", "energy_closure");
   r.stress_closure = h5.attr_double("/diagnostics", "stress_closure");
   r.snapshots = read_snapshots(h5, "/snapshots");

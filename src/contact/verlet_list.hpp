@@ -8,6 +8,7 @@
 // (Lees-Edwards cell) or open (periodic strip of the incline). The geometry
 // supplies the pair separation; the pair set, hence every result, does not
 // depend on the order in which cells are visited (the list is sorted).
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -50,6 +51,9 @@ class VerletList {
   // strain * |dy| <= strain * cutoff). The incline passes 0.
   void note_step(const Grains& g, double dt, double strain_increment);
   bool needs_rebuild() const;
+  // Largest displacement of a grain since the last build (the incline adds
+  // the coming step's motion to it before deciding on a rebuild).
+  double max_displacement() const { return std::sqrt(max_disp2_); }
 
   // Everything that decides the next rebuild, for checkpoints.
   struct State {

@@ -12,14 +12,14 @@ namespace cdrheo {
 std::vector<std::string> ShearSeries::names() const {
   return {"strain",       "p",           "p_kin",      "sigma",   "sigma_kin",   "N1",
           "T",            "ke",          "e_injected", "e_dissipated", "e_stress", "sweeps_mean",
-          "sweeps_max",   "capped",      "max_overlap", "contacts", "active",    "momentum_x",
+          "sweeps_max",   "capped",      "max_overlap", "mean_overlap", "contacts", "active",    "momentum_x",
           "momentum_y"};
 }
 
 std::vector<const std::vector<double>*> ShearSeries::columns() const {
   return {&strain,      &p,           &p_kin,      &sigma,    &sigma_kin,  &n1,
           &T,           &ke,          &e_injected, &e_dissipated, &e_stress, &sweeps_mean,
-          &sweeps_max,  &capped,      &max_overlap, &contacts, &active,     &momentum_x,
+          &sweeps_max,  &capped,      &max_overlap, &mean_overlap, &contacts, &active,     &momentum_x,
           &momentum_y};
 }
 
@@ -52,6 +52,7 @@ void ShearSampler::after_step() {
   max_sw_ = std::max(max_sw_, static_cast<double>(r.sweeps));
   capped_ += r.converged ? 0 : 1;
   max_ov_ = std::max(max_ov_, -r.min_gap);
+  acc_ov_ += r.mean_overlap;
   acc_c_ += static_cast<double>(r.contacts);
   acc_a_ += static_cast<double>(r.active);
   if (energy_) {
@@ -80,6 +81,7 @@ void ShearSampler::flush() {
   s_.sweeps_max.push_back(max_sw_);
   s_.capped.push_back(capped_);
   s_.max_overlap.push_back(max_ov_);
+  s_.mean_overlap.push_back(acc_ov_ * inv);
   s_.contacts.push_back(acc_c_ * inv);
   s_.active.push_back(acc_a_ * inv);
   double px, py;
@@ -88,7 +90,7 @@ void ShearSampler::flush() {
   s_.momentum_y.push_back(py);
   count_ = 0;
   acc_p_ = acc_pk_ = acc_s_ = acc_sk_ = acc_n1_ = acc_T_ = 0;
-  acc_sw_ = max_sw_ = capped_ = max_ov_ = acc_c_ = acc_a_ = 0;
+  acc_sw_ = max_sw_ = capped_ = max_ov_ = acc_ov_ = acc_c_ = acc_a_ = 0;
 }
 
 std::vector<double> alpha_series(const ShearSeries& s, double gamma_dot, double nu, double mean_radius) {

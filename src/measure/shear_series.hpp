@@ -18,7 +18,7 @@ struct ShearSeries {
   std::vector<double> e_injected;  // cumulative: SLLOD work + affine work of impulses
   std::vector<double> e_dissipated;
   std::vector<double> e_stress;    // cumulative integral of sigma * gamma_dot * A dt
-  std::vector<double> sweeps_mean, sweeps_max, capped, max_overlap, contacts, active;
+  std::vector<double> sweeps_mean, sweeps_max, capped, max_overlap, mean_overlap, contacts, active;
   std::vector<double> momentum_x, momentum_y;  // total peculiar momentum at the row's end
 
   std::size_t rows() const { return strain.size(); }
@@ -61,7 +61,7 @@ class ShearSampler {
   ShearSeries s_;
   int count_ = 0;
   double acc_p_ = 0, acc_pk_ = 0, acc_s_ = 0, acc_sk_ = 0, acc_n1_ = 0, acc_T_ = 0;
-  double acc_sw_ = 0, max_sw_ = 0, capped_ = 0, max_ov_ = 0, acc_c_ = 0, acc_a_ = 0;
+  double acc_sw_ = 0, max_sw_ = 0, capped_ = 0, max_ov_ = 0, acc_ov_ = 0, acc_c_ = 0, acc_a_ = 0;
   double e_in_ = 0, e_diss_ = 0, e_stress_ = 0, ke0_ = 0;
 };
 

@@ -127,8 +127,9 @@ struct PileOptions {
   double H_D = 50.0;           // target height, mean diameters
   double nu_fill = 0.80;       // packing fraction that turns H into a grain count
   double insert_fraction = 0.30;  // packing fraction of the random insertion column
-  double ke_rest = 1e-10;      // settled: KE per mobile grain < ke_rest * <m> g <D>
+  double ke_rest = 1e-6;       // settled: KE per mobile grain < ke_rest * <m> g <D>
   double max_settle_time = 0;  // 0: automatic (50 free-fall times of the column)
+  double settle_dt = 0;        // time step of the settling; 0: the run's dt
 };
 
 // A row of touching fixed grains centred on y = 0 spanning [0, Lx) exactly:

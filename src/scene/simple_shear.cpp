@@ -105,7 +105,7 @@ void SimpleShear::contact_geometry() {
   const double gd = p_.gamma_dot;
   const double inv_dt = 1.0 / dt_;
   const bool fr = frictional();
-  double min_gap = 0.0;
+  double min_gap = 0.0, overlap_sum = 0.0;
   std::size_t active = 0;
   for (std::size_t k = 0; k < c_.size(); ++k) {
     const auto a = c_.i[k], b = c_.j[k];
@@ -123,9 +123,13 @@ void SimpleShear::contact_geometry() {
     c_.bias_n[k] = gap * inv_dt + gd * s.dy * nx;
     if (fr) c_.bias_t[k] = -gd * s.dy * ny + 0.5 * gd * (g_.r[a] + g_.r[b]);
     min_gap = std::min(min_gap, gap);
-    active += c_.pn[k] > 0;
+    if (c_.pn[k] > 0) {
+      ++active;
+      overlap_sum += std::max(0.0, -gap);
+    }
   }
   last_.min_gap = min_gap;
+  last_.mean_overlap = active ? overlap_sum / static_cast<double>(active) : 0.0;
   last_.contacts = c_.size();
   last_.active = active;
 }

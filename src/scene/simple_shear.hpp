@@ -42,6 +42,7 @@ struct StepReport {
   bool converged = true;
   double residual = 0.0;
   double min_gap = 0.0;          // most negative gap at the start of the step
+  double mean_overlap = 0.0;     // mean of max(0, -gap) over contacts carrying an impulse
   std::size_t contacts = 0;      // pairs in the solver
   std::size_t active = 0;        // with P_n > 0
   // Energy ledger (only when enabled): kinetic energy change
