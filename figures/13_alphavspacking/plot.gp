@@ -18,7 +18,7 @@ do for [fmt in 'png pdf'] {
   set logscale y
   set xlabel 'packing fraction ν'
   set ylabel 'α'
-  set key top left
+  set key bottom right
   set samples 200
   plot f0 using 1:(ok(19)):20 with yerrorbars pt 6 ps 1.3 lc rgb '#1f4e9c' title 'μ = 0', \
        f4 using 1:(ok(19)):20 with yerrorbars pt 3 ps 1.5 lc rgb '#b2182b' title 'μ = 0.4', \
