@@ -13,9 +13,15 @@ using namespace cdrheo;
 
 int main(int argc, char** argv) {
   return app::run_main("fig13_alphavspacking", argc, argv, [](app::Cli& cli) {
+    // The paper's simple-shear data stop near nu = 0.8; our sweep goes to
+    // 0.83, where alpha grows faster than the exponential (chi2 says so).
+    static double fit_max_nu = 0.805;
+    cli.add_range("--fit-max-nu", fit_max_nu, 0.0, 0.9, "largest packing fraction in the exponential fit",
+                  "dimensionless", true, true);
     auto fit = [](app::FigureOutput& out, io::H5Writer& h5, const app::SweepOutcome& mu0, const app::SweepOutcome*) {
       std::vector<double> nu, a, e;
       for (std::size_t k : app::trusted_points(mu0)) {
+        if (mu0.results[k].point.nu > fit_max_nu) continue;
         nu.push_back(mu0.results[k].point.nu);
         a.push_back(mu0.results[k].steady.at("alpha").mean);
         e.push_back(mu0.results[k].steady.at("alpha").error);
@@ -28,8 +34,9 @@ int main(int argc, char** argv) {
       h5.attr("/fit_mu0", "b_err", f.b_err);
       h5.attr("/fit_mu0", "chi2", f.chi2);
       h5.attr("/fit_mu0", "dof", static_cast<std::int64_t>(f.dof));
-      io::write_table(out.file("fit_mu0.dat"), {"a", "a_err", "b", "b_err", "chi2", "dof"},
-                      {{f.a}, {f.a_err}, {f.b}, {f.b_err}, {f.chi2}, {static_cast<double>(f.dof)}},
+      h5.attr("/fit_mu0", "max_nu", fit_max_nu);
+      io::write_table(out.file("fit_mu0.dat"), {"a", "a_err", "b", "b_err", "chi2", "dof", "max_nu"},
+                      {{f.a}, {f.a_err}, {f.b}, {f.b_err}, {f.chi2}, {static_cast<double>(f.dof)}, {fit_max_nu}},
                       out.header_lines());
       // Fit parameters follow from the golden alpha values; tolerance from their errors.
       out.golden("fit_b", f.b, 0.0, 4 * f.b_err, "fitted exponent; tol = 4 x its standard error");

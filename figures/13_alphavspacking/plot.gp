@@ -8,6 +8,9 @@ stats datadir.'/fit_mu0.dat' using 1 nooutput name 'A'
 stats datadir.'/fit_mu0.dat' using 2 nooutput name 'AE'
 stats datadir.'/fit_mu0.dat' using 3 nooutput name 'B'
 stats datadir.'/fit_mu0.dat' using 4 nooutput name 'BE'
+stats datadir.'/fit_mu0.dat' using 5 nooutput name 'C'
+stats datadir.'/fit_mu0.dat' using 6 nooutput name 'DOF'
+stats datadir.'/fit_mu0.dat' using 7 nooutput name 'NM'
 a = A_mean; b = B_mean
 ok(c) = (column(4) > 0.5 ? column(c) : NaN)
 bad(c) = (column(4) > 0.5 ? NaN : column(c))
@@ -24,6 +27,7 @@ do for [fmt in 'png pdf'] {
        f4 using 1:(ok(19)):20 with yerrorbars pt 3 ps 1.5 lc rgb '#b2182b' title 'μ = 0.4', \
        f0 using 1:(bad(19)) with points pt 6 ps 1.3 lc rgb '#aaaaaa' notitle, \
        f4 using 1:(bad(19)) with points pt 3 ps 1.5 lc rgb '#aaaaaa' notitle, \
-       [0.58:0.84] a*exp(b*x) with lines dt 2 lw 2 lc rgb '#1f4e9c' \
-         title sprintf('μ = 0 fit: α = %.3g(±%.2g) exp[%.3g(±%.2g) ν]', a, AE_mean, b, BE_mean)
+       [0.58:NM_mean] a*exp(b*x) with lines dt 2 lw 2 lc rgb '#1f4e9c' \
+         title sprintf('μ = 0 fit (ν ≤ %.3g): α = %.3g(±%.2g) exp[%.3g(±%.2g) ν], χ²/dof = %.0f/%d', NM_mean, a, AE_mean, b, BE_mean, C_mean, DOF_mean), \
+       [NM_mean:0.84] a*exp(b*x) with lines dt 3 lw 1 lc rgb '#1f4e9c' notitle
 }
