@@ -64,6 +64,11 @@ void Incline::set_angle_deg(double theta_deg) {
   }
 }
 
+void Incline::set_dt(double dt) {
+  if (!(dt > 0) || !std::isfinite(dt)) throw Error("time step dt must be positive and finite");
+  p_.dt = dt;
+}
+
 void Incline::step() {
   last_ = InclineStepReport{};
   update_contacts();
@@ -73,6 +78,7 @@ void Incline::step() {
   if (observer_) observer_(*this);
   integrate();
   ++steps_;
+  time_ += p_.dt;
 }
 
 // The Verlet criterion looks back (displacements so far); a pair missed by
@@ -93,30 +99,49 @@ void Incline::update_contacts() {
 
 // New pair list without the pairs of two fixed grains (their impulse could
 // only be zero); impulses of pairs that persist carry over (warm start).
+// The solver sweeps contacts in the order stored: from the top of the pile
+// down (by the height of the contact point at the rebuild), so one sweep
+// carries a change of load all the way down the pile.
 void Incline::rebuild_contacts() {
   verlet_.build(g_, strip_);
   const auto& pairs = verlet_.pairs();
-  ContactSet fresh;
-  fresh.resize(pairs.size());
-  std::size_t old = 0, kept = 0;
   auto key_of = [](const ContactSet& c, std::size_t k) {
     return (static_cast<std::uint64_t>(c.i[k]) << 32) | c.j[k];
   };
+  // Old contacts by key, for the warm start.
+  std::vector<std::size_t> old_order(c_.size());
+  std::iota(old_order.begin(), old_order.end(), std::size_t{0});
+  std::sort(old_order.begin(), old_order.end(),
+            [&](std::size_t a, std::size_t b) { return key_of(c_, a) < key_of(c_, b); });
+  struct Entry {
+    std::uint32_t i, j;
+    double pn, pt, height;
+  };
+  std::vector<Entry> fresh;
+  fresh.reserve(pairs.size());
+  std::size_t old = 0;
   for (const std::uint64_t key : pairs) {
     const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xffffffffu);
     if (g_.inv_m[a] == 0.0 && g_.inv_m[b] == 0.0) continue;
-    fresh.i[kept] = a;
-    fresh.j[kept] = b;
-    fresh.pn[kept] = fresh.pt[kept] = 0.0;
-    while (old < c_.size() && key_of(c_, old) < key) ++old;
-    if (old < c_.size() && key_of(c_, old) == key) {
-      fresh.pn[kept] = c_.pn[old];
-      fresh.pt[kept] = c_.pt[old];
+    Entry e{a, b, 0.0, 0.0, g_.y[a] + g_.y[b]};
+    while (old < old_order.size() && key_of(c_, old_order[old]) < key) ++old;
+    if (old < old_order.size() && key_of(c_, old_order[old]) == key) {
+      e.pn = c_.pn[old_order[old]];
+      e.pt = c_.pt[old_order[old]];
     }
-    ++kept;
+    fresh.push_back(e);
   }
-  fresh.resize(kept);
-  c_ = std::move(fresh);
+  if (p_.contact_order != 0)
+    std::stable_sort(fresh.begin(), fresh.end(), [&](const Entry& a, const Entry& b) {
+      return p_.contact_order > 0 ? a.height > b.height : a.height < b.height;
+    });
+  c_.resize(fresh.size());
+  for (std::size_t k = 0; k < fresh.size(); ++k) {
+    c_.i[k] = fresh[k].i;
+    c_.j[k] = fresh[k].j;
+    c_.pn[k] = fresh[k].pn;
+    c_.pt[k] = fresh[k].pt;
+  }
   prepare_delassus(c_, g_, frictional());
 }
 
@@ -297,6 +322,8 @@ Incline make_settled_pile(const PileOptions& opt, const InclineParams& params, c
   const double y_lo = 2.0 * mat.r_max() + 0.01 * D;
   const double column = total_disk_area(mob) / (opt.insert_fraction * Lx);
   insert_in_column(mob, 0, strip, y_lo, column, rng);
+  double mean_y = 0;
+  for (std::size_t k = 0; k < n; ++k) mean_y += mob.y[k] / static_cast<double>(n);
 
   // Top down, then the base.
   std::vector<std::size_t> order(n);
@@ -338,6 +365,7 @@ Incline make_settled_pile(const PileOptions& opt, const InclineParams& params, c
       }
     }
   }
+  sim.set_dt(params.dt);
   if (!rest)
     throw Error("the deposited pile did not come to rest within t = " + fmt(t_max) + " (KE per grain " + fmt(ke) +
                 " <m> g <D>, limit " + fmt(opt.ke_rest) + ")");
@@ -346,6 +374,7 @@ Incline make_settled_pile(const PileOptions& opt, const InclineParams& params, c
     info->n_fixed = base.size();
     info->Lx = Lx;
     info->column_height = column;
+    info->insert_mean_y = mean_y;
     info->settle_time = sim.time();
     info->settle_steps = sim.steps();
     info->ke_final = ke;

@@ -44,6 +44,7 @@ struct InclineParams {
   int max_sweeps = 2000;
   double relax = 1.0;      // NLGS over-relaxation (1 = plain Gauss-Seidel)
   double skin = 0.14;      // Verlet skin, length (0.1 <D>)
+  int contact_order = 1;   // solver order: 1 top down, -1 bottom up, 0 pair keys
 };
 
 // Throws cdrheo::Error naming the first bad parameter.
@@ -88,10 +89,12 @@ class Incline {
   std::size_t n_mobile() const { return g_.size() - n_fixed_; }
 
   double dt() const { return p_.dt; }
+  // Changes the time step from the next step on (the settling uses its own).
+  void set_dt(double dt);
   double gx() const { return gx_; }
   double gy() const { return gy_; }
   std::int64_t steps() const { return steps_; }
-  double time() const { return static_cast<double>(steps_) * p_.dt; }
+  double time() const { return time_; }  // sum of the steps' dt
 
   // Kinetic energy (translation, plus rotation when frictional) and flow
   // rate per unit width Q = sum_i pi r_i^2 v_x,i / Lx (area flux) of the
@@ -116,6 +119,7 @@ class Incline {
   double gx_ = 0, gy_ = -1;
   std::size_t n_fixed_ = 0;
   std::int64_t steps_ = 0;
+  double time_ = 0.0;
   InclineStepReport last_;
   Observer observer_;
 };
@@ -141,10 +145,11 @@ struct PileInfo {
   std::size_t n_mobile = 0, n_fixed = 0;
   double Lx = 0;
   double column_height = 0;  // height of the insertion column, length
+  double insert_mean_y = 0;  // mean centre height right after the insertion (from the seed alone)
   double settle_time = 0;    // time to rest under gravity normal to the base
   std::int64_t settle_steps = 0;
   double ke_final = 0;       // KE per mobile grain / (<m> g <D>) at rest
-  double height = 0;         // mobile area / (Lx nu_fill) ... see surface_height()
+  double height = 0;         // top of the highest mobile grain after the settling, length
   double max_overlap = 0;    // largest overlap during the settling, length
 };
 

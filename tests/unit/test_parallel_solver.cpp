@@ -70,7 +70,9 @@ TEST_P(ThreadCounts, BitIdenticalFor1And2And4Threads) {
     p.mu = GetParam();
     p.threads = threads;
     SimpleShear s(p, pk.grains, pk.cell);
-    for (int k = 0; k < 300; ++k) s.step();
+    // 100 steps include list rebuilds; more only slows the oversubscribed
+    // 4-thread case (4 spinning threads on 2 cores under ctest -j2).
+    for (int k = 0; k < 100; ++k) s.step();
     hashes.push_back(hash_state(s));
   }
   EXPECT_EQ(hashes[0], hashes[1]);

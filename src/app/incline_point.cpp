@@ -1,0 +1,629 @@
+#include "app/incline_point.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+
+#include "app/progress.hpp"
+#include "core/error.hpp"
+#include "io/table.hpp"
+
+namespace cdrheo::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+double mean_of(const std::vector<double>& x) {
+  double s = 0;
+  for (double v : x) s += v;
+  return x.empty() ? std::numeric_limits<double>::quiet_NaN() : s / static_cast<double>(x.size());
+}
+
+// Derived per-slab columns of one set of profiles.
+std::map<std::string, std::vector<double>> derived(const measure::Profiles& P, double gx, double gy) {
+  std::map<std::string, std::vector<double>> c;
+  const std::size_t n = P.y.size();
+  for (const char* k : {"gd_over_sqrtT", "T_over_p", "sigma_over_p", "sigma_over_syy", "p_weight", "sigma_weight",
+                        "syy_over_weight", "sigma_over_weight", "p_over_weight"})
+    c[k].resize(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const double pw = -gy * P.M[s], sw = gx * P.M[s];
+    c["gd_over_sqrtT"][s] = P.gd[s] / std::sqrt(P.T[s]);
+    c["T_over_p"][s] = P.T[s] / P.p[s];
+    c["sigma_over_p"][s] = P.sigma[s] / P.p[s];
+    c["sigma_over_syy"][s] = P.sigma[s] / P.syy[s];
+    c["p_weight"][s] = pw;
+    c["sigma_weight"][s] = sw;
+    c["syy_over_weight"][s] = P.syy[s] / pw;
+    c["sigma_over_weight"][s] = sw != 0 ? P.sigma[s] / sw : std::numeric_limits<double>::quiet_NaN();
+    c["p_over_weight"][s] = P.p[s] / pw;
+  }
+  return c;
+}
+
+const std::vector<double>& column(const measure::Profiles& P, const std::map<std::string, std::vector<double>>& d,
+                                  const std::string& name) {
+  if (name == "nu") return P.nu;
+  if (name == "ux") return P.ux;
+  if (name == "T") return P.T;
+  if (name == "gd") return P.gd;
+  if (name == "p") return P.p;
+  if (name == "sigma") return P.sigma;
+  if (name == "syy") return P.syy;
+  if (name == "sxx") return P.sxx;
+  if (name == "N1") return P.N1;
+  if (name == "M") return P.M;
+  if (name == "count") return P.count;
+  return d.at(name);
+}
+
+const std::vector<std::string> kErrColumns = {"nu", "ux", "T", "gd", "p", "sigma", "syy", "sxx", "N1",
+                                              "gd_over_sqrtT", "T_over_p", "sigma_over_p", "sigma_over_syy",
+                                              "syy_over_weight", "sigma_over_weight", "p_over_weight"};
+// Bulk invariants: the slab values averaged over the bulk slabs, per block.
+const std::vector<std::string> kBulkColumns = {"nu", "T_over_p", "sigma_over_p", "sigma_over_syy", "gd_over_sqrtT",
+                                               "N1", "syy_over_weight", "sigma_over_weight", "p_over_weight"};
+
+// Free surface: the height where the packing fraction falls to half of
+// nu_ref, searched down from the top, linear between slab centres.
+double surface_at(const measure::Profiles& P, double nu_ref) {
+  const int n = static_cast<int>(P.y.size());
+  for (int s = n - 1; s > 0; --s) {
+    if (P.nu[s - 1] >= 0.5 * nu_ref && P.nu[s] < 0.5 * nu_ref) {
+      const double f = (P.nu[s - 1] - 0.5 * nu_ref) / (P.nu[s - 1] - P.nu[s]);
+      return P.y[s - 1] + f * (P.y[s] - P.y[s - 1]);
+    }
+    if (P.nu[s] >= 0.5 * nu_ref) return P.y[s];
+  }
+  return P.y.empty() ? 0.0 : P.y[0];
+}
+
+}  // namespace
+
+const char* to_string(FlowStatus s) {
+  switch (s) {
+    case FlowStatus::steady: return "steady";
+    case FlowStatus::stopped: return "stopped";
+    case FlowStatus::creeping: return "creeping";
+    case FlowStatus::accelerating: return "accelerating";
+    case FlowStatus::decelerating: return "decelerating";
+    case FlowStatus::drifting: return "drifting";
+  }
+  return "?";
+}
+
+void check_incline_point(const InclinePoint& pt) {
+  check_incline_params(pt.incline);
+  auto pos = [](double v, const char* what) {
+    if (!(v > 0) || !std::isfinite(v)) throw Error(std::string(what) + " must be positive and finite");
+  };
+  pos(pt.pile.Lx_D, "strip width Lx");
+  pos(pt.pile.H_D, "pile height H");
+  pos(pt.settle_dt, "deposition time step");
+  pos(pt.t_max, "time limit t_max");
+  pos(pt.t_avg, "averaging time");
+  pos(pt.block_time, "block time");
+  pos(pt.series_dt, "series interval");
+  pos(pt.slab_D, "slab height");
+  pos(pt.steady_tol, "steady tolerance");
+  pos(pt.accel_tol, "acceleration tolerance");
+  pos(pt.ke_flow, "flow kinetic energy threshold");
+  if (!(pt.ke_flow > pt.pile.ke_rest))
+    throw Error("the flow threshold ke_flow (" + fmt("%g", pt.ke_flow) + ") must exceed the rest threshold ke_rest (" +
+                fmt("%g", pt.pile.ke_rest) + ")");
+  if (!(pt.t_min >= 0)) throw Error("t_min must be >= 0");
+  if (!(pt.bulk_margin_D >= 0)) throw Error("bulk margin must be >= 0");
+  if (pt.sample_every < 1) throw Error("sample interval must be at least one step");
+  if (pt.t_min >= pt.t_max) throw Error("t_min must be below t_max");
+  if (pt.block_time < pt.incline.dt * pt.sample_every)
+    throw Error("a block (" + fmt("%g", pt.block_time) + ") must hold at least one sample (dt x sample_every = " +
+                fmt("%g", pt.incline.dt * pt.sample_every) + ")");
+  if (pt.t_avg < 8 * pt.block_time)
+    throw Error("the averaging time (" + fmt("%g", pt.t_avg) + ") must hold at least 8 blocks of " +
+                fmt("%g", pt.block_time) + " for error bars");
+  if ((pt.t_max + pt.t_avg) / pt.incline.dt > 2e9) throw Error("more than 2e9 steps requested: raise dt");
+  if (pt.series_dt < pt.incline.dt) throw Error("the series interval must be at least one time step");
+  if (2 * pt.bulk_margin_D + 2 * pt.slab_D > pt.pile.H_D)
+    throw Error("pile height H = " + fmt("%g", pt.pile.H_D) + " <D> leaves no bulk between margins of " +
+                fmt("%g", pt.bulk_margin_D) + " <D> from the base and the surface: raise H or lower the margin");
+}
+
+void PlateauDetector::add(double t, double q, double ke) {
+  t_.push_back(t);
+  q_.push_back(q);
+  ke_.push_back(ke);
+}
+
+PlateauDetector::Verdict PlateauDetector::compare(double a0, double a1, double b1, double tol) const {
+  Verdict v;
+  const auto qa = measure::slice_by(t_, q_, a0, a1), qb = measure::slice_by(t_, q_, a1, b1);
+  const auto ka = measure::slice_by(t_, ke_, a0, a1), kb = measure::slice_by(t_, ke_, a1, b1);
+  if (qa.size() < 2 || qb.size() < 2) return v;
+  auto test = [](const std::vector<double>& a, const std::vector<double>& b, double tol, double& ma, double& mb,
+                 double& change, double& allowed) {
+    const measure::MeanError ea = measure::block_average(a), eb = measure::block_average(b);
+    ma = ea.mean;
+    mb = eb.mean;
+    const double scale = std::abs(mb) > 0 ? std::abs(mb) : 1.0;
+    change = (mb - ma) / scale;
+    const double se = std::sqrt(ea.error * ea.error + eb.error * eb.error);
+    allowed = std::max(tol, 2.0 * (std::isfinite(se) ? se : 0.0) / scale);
+    return std::abs(change) <= allowed;
+  };
+  // KE goes as the square of the flow rate: twice the relative change.
+  const bool q_ok = test(qa, qb, tol, v.q_a, v.q_b, v.q_change, v.q_allowed);
+  const bool k_ok = test(ka, kb, 2 * tol, v.ke_a, v.ke_b, v.ke_change, v.ke_allowed);
+  v.steady = q_ok && k_ok;
+  return v;
+}
+
+PlateauDetector::Verdict PlateauDetector::check(double tol) const {
+  if (t_.empty()) return {};
+  const double t = t_.back();
+  return compare(0.5 * t, 0.75 * t, t, tol);
+}
+
+InclineResult run_incline_point(const InclinePoint& pt, const std::string& label, bool quiet) {
+  check_incline_point(pt);
+  InclineResult r;
+  r.point = pt;
+  const auto t_start = Clock::now();
+  PileOptions po = pt.pile;
+  po.settle_dt = pt.settle_dt;
+  Incline sim = make_settled_pile(po, pt.incline, pt.material, pt.seed, &r.pile);
+  r.deposition_seconds = seconds_since(t_start);
+  const auto t_run = Clock::now();
+
+  const double D = pt.material.mean_diameter();
+  const double dt = pt.incline.dt, g = pt.incline.g;
+  const double ke_unit = 4.0 * pt.material.mean_r2() * g * D * static_cast<double>(sim.n_mobile());
+  sim.set_angle_deg(pt.incline.theta_deg);
+  const double t0 = sim.time();
+  const auto series_every = std::max<std::int64_t>(1, std::llround(pt.series_dt / dt));
+
+  // Step statistics, per series row and over the run.
+  long row_sweeps = 0, row_steps = 0, row_capped = 0, row_rebuilds = 0;
+  int row_sweeps_max = 0;
+  double row_overlap = 0;
+  long all_sweeps = 0, all_capped = 0, all_rebuilds = 0;
+  double worst_overlap = 0, worst_step = 0;
+  bool averaging = false;
+  PlateauDetector det;
+  InclineSeries& S = r.series;
+
+  auto advance = [&] {
+    sim.step();
+    const auto& L = sim.last();
+    row_sweeps += L.sweeps;
+    row_sweeps_max = std::max(row_sweeps_max, L.sweeps);
+    row_capped += L.converged ? 0 : 1;
+    row_rebuilds += L.rebuilt ? 1 : 0;
+    row_overlap = std::max(row_overlap, -L.min_gap);
+    ++row_steps;
+    if (sim.steps() % series_every != 0) return false;
+    double v2 = 0;
+    const Grains& gr = sim.grains();
+    for (std::size_t k = 0; k < gr.size(); ++k) v2 = std::max(v2, gr.vx[k] * gr.vx[k] + gr.vy[k] * gr.vy[k]);
+    worst_step = std::max(worst_step, dt * std::sqrt(v2) / pt.incline.skin);
+    const double t = sim.time() - t0, q = sim.flow_rate(), ke = sim.kinetic_energy() / ke_unit;
+    S.t.push_back(t);
+    S.flow_rate.push_back(q);
+    S.ke.push_back(ke);
+    S.sweeps_mean.push_back(static_cast<double>(row_sweeps) / row_steps);
+    S.sweeps_max.push_back(row_sweeps_max);
+    S.capped.push_back(static_cast<double>(row_capped));
+    S.max_overlap.push_back(row_overlap / D);
+    S.contacts.push_back(static_cast<double>(sim.last().contacts));
+    S.rebuild_every.push_back(row_rebuilds ? static_cast<double>(row_steps) / row_rebuilds : 0.0);
+    S.averaging.push_back(averaging ? 1.0 : 0.0);
+    all_sweeps += row_sweeps;
+    all_capped += row_capped;
+    all_rebuilds += row_rebuilds;
+    worst_overlap = std::max(worst_overlap, row_overlap);
+    row_sweeps = row_steps = row_capped = row_rebuilds = 0;
+    row_sweeps_max = 0;
+    row_overlap = 0;
+    det.add(t, q, ke);
+    return true;
+  };
+  auto finish_stats = [&] {
+    r.steps = sim.steps() - r.pile.settle_steps;
+    r.capped_fraction = r.steps ? static_cast<double>(all_capped) / r.steps : 0.0;
+    r.max_overlap_over_D = worst_overlap / D;
+    r.max_step_over_skin = worst_step;
+    r.rebuild_every = all_rebuilds ? static_cast<double>(r.steps) / all_rebuilds : 0.0;
+    r.sweeps_mean = r.steps ? static_cast<double>(all_sweeps) / r.steps : 0.0;
+    r.wall_seconds = seconds_since(t_run);
+    if (pt.keep_snapshot) {
+      r.snapshot = sim.grains();
+      r.snapshot_time = sim.time() - t0;
+    }
+  };
+
+  // ---- 2. tilt and wait for the plateau
+  char msg[512];
+  const std::string where = "theta = " + fmt("%g", pt.incline.theta_deg) + " deg, mu = " + fmt("%g", pt.incline.mu) +
+                            ", H = " + fmt("%g", pt.pile.H_D) + " <D>";
+  Progress progress(label + " to steady", pt.t_max, quiet, "time");
+  for (;;) {
+    if (!advance()) continue;
+    const double t = S.t.back();
+    progress.update(t);
+    if (t < pt.t_min) continue;
+    if (S.ke.back() < pt.pile.ke_rest) {
+      r.status = FlowStatus::stopped;
+      std::snprintf(msg, sizeof msg,
+                    "%s: the pile came to rest %.4g time units after the tilt (KE %.3g <m> g <D> per grain): the "
+                    "angle is below the angle of repose, there is no steady flow to average",
+                    where.c_str(), t, S.ke.back());
+      break;
+    }
+    r.plateau = det.check(pt.steady_tol);
+    const bool moving = r.plateau.ke_b >= pt.ke_flow;
+    if (r.plateau.steady && moving) {
+      r.t_steady = t;
+      break;
+    }
+    const double u_max = worst_step * pt.incline.skin / dt;
+    if (t >= pt.t_max && !moving) {
+      r.status = FlowStatus::creeping;
+      std::snprintf(msg, sizeof msg,
+                    "%s: no steady flow by t = %.4g: the pile neither stops nor flows (KE %.3g <m> g <D> per grain, "
+                    "between the rest threshold %.3g and the flow threshold %.3g): the angle is at the edge of the "
+                    "steady range (raise --t-max to see which way it goes)",
+                    where.c_str(), t, S.ke.back(), pt.pile.ke_rest, pt.ke_flow);
+      break;
+    }
+    if (t >= pt.t_max || u_max * dt > 0.5 * D) {
+      const bool up = r.plateau.q_change > 0;
+      r.status = up ? FlowStatus::accelerating : FlowStatus::decelerating;
+      std::snprintf(msg, sizeof msg,
+                    "%s: no steady flow by t = %.4g: the flow rate still %s by %.2g%% between the last two quarters "
+                    "(allowed %.2g%%)%s; %s",
+                    where.c_str(), t, up ? "rises" : "falls", 100 * std::abs(r.plateau.q_change),
+                    100 * r.plateau.q_allowed,
+                    u_max * dt > 0.5 * D ? ", and grains move more than <D>/2 per step" : "",
+                    up ? "the layer keeps accelerating: the angle is above the steady range (or raise --t-max)"
+                       : "the flow is still slowing down, perhaps towards a stop: raise --t-max");
+      break;
+    }
+  }
+  progress.finish();
+  if (r.status != FlowStatus::steady) {
+    r.message = msg;
+    finish_stats();
+    return r;
+  }
+
+  // ---- 3. averaging
+  double top = 0;
+  for (std::size_t k = 0; k < sim.grains().size(); ++k)
+    if (!sim.fixed(k)) top = std::max(top, sim.grains().y[k] + sim.grains().r[k]);
+  measure::SlabGrid grid;
+  grid.y0 = 0.0;
+  grid.h = pt.slab_D * D;
+  grid.n = static_cast<int>(std::ceil(1.25 * top / grid.h)) + 2;
+  const double Lx = sim.strip().Lx();
+  std::vector<measure::ProfileSums> blocks;
+  measure::ProfileSums block(grid, Lx);
+  long counter = 0;
+  const bool fr = sim.frictional();
+  sim.set_observer([&](const Incline& s) {
+    if (counter++ % pt.sample_every == 0) measure::accumulate_profiles(block, s.grains(), s.contacts(), s.dt(), fr);
+  });
+  const auto steps_per_block = std::max<std::int64_t>(1, std::llround(pt.block_time / dt));
+  const auto avg_steps = std::llround(pt.t_avg / dt);
+  const std::int64_t first = sim.steps();
+  averaging = true;
+  auto momentum_x = [&] {
+    double px = 0, m = 0;
+    const Grains& gr = sim.grains();
+    for (std::size_t k = 0; k < gr.size(); ++k)
+      if (!sim.fixed(k)) {
+        px += gr.m[k] * gr.vx[k];
+        m += gr.m[k];
+      }
+    return std::pair{px, m};
+  };
+  const auto [px_start, mass] = momentum_x();
+  const double t_avg_start = sim.time();
+  Progress progress2(label + " averaging", pt.t_avg, quiet, "time");
+  while (sim.steps() - first < avg_steps) {
+    advance();
+    if ((sim.steps() - first) % steps_per_block == 0) {
+      blocks.push_back(block);
+      block.clear();
+    }
+    if ((sim.steps() & 63) == 0) progress2.update(sim.time() - t0 - r.t_steady);
+  }
+  progress2.finish();
+  sim.set_observer({});
+  r.blocks = blocks.size();
+  r.accel_fraction = (momentum_x().first - px_start) / (sim.gx() * mass * (sim.time() - t_avg_start));
+  finish_stats();
+
+  r.drift = det.compare(r.t_steady, r.t_steady + 0.5 * pt.t_avg, r.t_steady + pt.t_avg + 0.5 * pt.series_dt,
+                        pt.steady_tol);
+
+  // Profiles: per block, and combined (fluctuations about each block's own
+  // local mean, see measure::combine_blocks).
+  ProfileTable& T = r.profiles;
+  std::vector<measure::Profiles> bp;
+  std::vector<std::map<std::string, std::vector<double>>> bd;
+  for (const auto& b : blocks) {
+    bp.push_back(measure::compute_profiles(b));
+    bd.push_back(derived(bp.back(), sim.gx(), sim.gy()));
+  }
+  T.value = measure::combine_blocks(blocks, bp);
+  T.col = derived(T.value, sim.gx(), sim.gy());
+  for (const auto& name : kErrColumns) {
+    std::vector<double> e(static_cast<std::size_t>(grid.n));
+    for (int s = 0; s < grid.n; ++s) {
+      std::vector<double> x;
+      for (std::size_t b = 0; b < bp.size(); ++b) x.push_back(column(bp[b], bd[b], name)[s]);
+      const bool finite = std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+      e[s] = finite ? measure::block_average(x).error : std::numeric_limits<double>::quiet_NaN();
+    }
+    T.err[name] = e;
+  }
+
+  // Surface and bulk.
+  double nu_ref = pt.pile.nu_fill;
+  for (int it = 0; it < 3; ++it) {
+    r.y_surface = surface_at(T.value, nu_ref);
+    r.bulk_lo = pt.bulk_margin_D * D;
+    r.bulk_hi = r.y_surface - pt.bulk_margin_D * D;
+    r.bulk_slabs.clear();
+    for (int s = 0; s < grid.n; ++s)
+      if (T.value.y[s] >= r.bulk_lo && T.value.y[s] <= r.bulk_hi) r.bulk_slabs.push_back(s);
+    if (r.bulk_slabs.size() < 2)
+      throw Error(where + ": the flowing layer is " + fmt("%.3g", r.y_surface / D) +
+                  " <D> thick, too thin for a bulk " + fmt("%g", pt.bulk_margin_D) +
+                  " <D> away from both the base and the surface (raise H or lower the bulk margin)");
+    std::vector<double> nus;
+    for (int s : r.bulk_slabs) nus.push_back(T.value.nu[s]);
+    nu_ref = mean_of(nus);
+  }
+  // Bulk values: the combined profile's values averaged over the bulk slabs
+  // (ratios of whole-window means: a ratio of noisy block values such as
+  // gd_b / sqrt(T_b) would be biased by the noise); the standard error from
+  // block averaging of the same bulk average taken block by block.
+  auto bulk_mean = [&](const std::vector<double>& c) {
+    double s = 0;
+    for (int k : r.bulk_slabs) s += c[k];
+    return s / static_cast<double>(r.bulk_slabs.size());
+  };
+  for (const auto& name : kBulkColumns) {
+    std::vector<double> x;
+    for (std::size_t b = 0; b < bp.size(); ++b) x.push_back(bulk_mean(column(bp[b], bd[b], name)));
+    measure::MeanError me = measure::block_average(x);
+    me.mean = bulk_mean(column(T.value, T.col, name));
+    r.bulk[name] = me;
+  }
+  // T linear in the bulk: least-squares line and rms residual / mean.
+  {
+    double sy = 0, st = 0, syy = 0, syt = 0;
+    const double nb = static_cast<double>(r.bulk_slabs.size());
+    for (int s : r.bulk_slabs) {
+      sy += T.value.y[s];
+      st += T.value.T[s];
+      syy += T.value.y[s] * T.value.y[s];
+      syt += T.value.y[s] * T.value.T[s];
+    }
+    r.T_slope = (syt - sy * st / nb) / (syy - sy * sy / nb);
+    r.T_intercept = (st - r.T_slope * sy) / nb;
+    double rss = 0;
+    for (int s : r.bulk_slabs) {
+      const double e = T.value.T[s] - (r.T_intercept + r.T_slope * T.value.y[s]);
+      rss += e * e;
+    }
+    r.T_fit_rms = std::sqrt(rss / nb) / (st / nb);
+  }
+  double gd_max = 0;
+  for (int s = 0; s < grid.n; ++s)
+    if (T.value.count[s] > 1 && std::isfinite(T.value.gd[s])) gd_max = std::max(gd_max, std::abs(T.value.gd[s]));
+  r.max_shear_step = dt * gd_max;
+
+  if (!(std::abs(r.accel_fraction) <= pt.accel_tol)) {
+    r.status = FlowStatus::drifting;
+    std::snprintf(msg, sizeof msg,
+                  "%s: the plateau found at t = %.4g did not hold over the averaging window: %.2g%% of the driving "
+                  "went into %s (allowed %.2g%%; flow rate %+.2g%% between its halves); lengthen --t-max/--t-avg "
+                  "or check the angle",
+                  where.c_str(), r.t_steady, 100 * std::abs(r.accel_fraction),
+                  r.accel_fraction > 0 ? "acceleration" : "deceleration", 100 * pt.accel_tol,
+                  100 * r.drift.q_change);
+    r.message = msg;
+  } else {
+    std::snprintf(msg, sizeof msg, "%s: steady after %.4g time units (%.4g sqrt(<D>/g)), averaged over %.4g",
+                  where.c_str(), r.t_steady, r.t_steady / std::sqrt(D / g), pt.t_avg);
+    r.message = msg;
+  }
+  return r;
+}
+
+void require_steady(const InclineResult& r) {
+  if (r.status != FlowStatus::steady) throw Error(r.message);
+}
+
+void write_incline_point(io::H5Writer& h5, const std::string& group, const InclineResult& r) {
+  const std::string g = group == "/" ? "" : group;
+  const InclinePoint& pt = r.point;
+  const std::string par = g + "/params";
+  h5.attr(par, "theta_deg", pt.incline.theta_deg);
+  h5.attr(par, "g", pt.incline.g);
+  h5.attr(par, "mu", pt.incline.mu);
+  h5.attr(par, "dt", pt.incline.dt);
+  h5.attr(par, "settle_dt", pt.settle_dt);
+  h5.attr(par, "tol", pt.incline.tol);
+  h5.attr(par, "max_sweeps", static_cast<std::int64_t>(pt.incline.max_sweeps));
+  h5.attr(par, "relax", pt.incline.relax);
+  h5.attr(par, "skin", pt.incline.skin);
+  h5.attr(par, "Lx_D", pt.pile.Lx_D);
+  h5.attr(par, "H_D", pt.pile.H_D);
+  h5.attr(par, "nu_fill", pt.pile.nu_fill);
+  h5.attr(par, "insert_fraction", pt.pile.insert_fraction);
+  h5.attr(par, "ke_rest", pt.pile.ke_rest);
+  h5.attr(par, "t_max", pt.t_max);
+  h5.attr(par, "t_min", pt.t_min);
+  h5.attr(par, "steady_tol", pt.steady_tol);
+  h5.attr(par, "accel_tol", pt.accel_tol);
+  h5.attr(par, "ke_flow", pt.ke_flow);
+  h5.attr(par, "t_avg", pt.t_avg);
+  h5.attr(par, "block_time", pt.block_time);
+  h5.attr(par, "series_dt", pt.series_dt);
+  h5.attr(par, "sample_every", static_cast<std::int64_t>(pt.sample_every));
+  h5.attr(par, "slab_D", pt.slab_D);
+  h5.attr(par, "bulk_margin_D", pt.bulk_margin_D);
+  h5.attr(par, "seed", static_cast<std::int64_t>(pt.seed));
+  h5.attr(par, "mean_radius", pt.material.mean_radius);
+  h5.attr(par, "relative_width", pt.material.relative_width);
+  h5.attr(par, "units", "lengths: paper units (<R> = 0.7); time: sqrt(length/g), sqrt(<D>/g) = " +
+                            fmt("%.6g", std::sqrt(pt.material.mean_diameter() / pt.incline.g)));
+
+  const std::string pile = g + "/deposition";
+  h5.attr(pile, "n_mobile", static_cast<std::int64_t>(r.pile.n_mobile));
+  h5.attr(pile, "n_fixed", static_cast<std::int64_t>(r.pile.n_fixed));
+  h5.attr(pile, "Lx", r.pile.Lx);
+  h5.attr(pile, "column_height", r.pile.column_height);
+  h5.attr(pile, "insert_mean_y", r.pile.insert_mean_y);
+  h5.attr(pile, "settle_time", r.pile.settle_time);
+  h5.attr(pile, "settle_steps", static_cast<std::int64_t>(r.pile.settle_steps));
+  h5.attr(pile, "ke_final", r.pile.ke_final);
+  h5.attr(pile, "height", r.pile.height);
+  h5.attr(pile, "max_overlap", r.pile.max_overlap);
+
+  const std::string st = g + "/steady";
+  h5.attr(st, "status", to_string(r.status));
+  h5.attr(st, "message", r.message);
+  h5.attr(st, "t_steady", r.t_steady);
+  h5.attr(st, "t_steady_over_tD", r.t_steady / std::sqrt(pt.material.mean_diameter() / pt.incline.g));
+  h5.attr(st, "plateau_q_change", r.plateau.q_change);
+  h5.attr(st, "plateau_ke_change", r.plateau.ke_change);
+  h5.attr(st, "drift_q_change", r.drift.q_change);
+  h5.attr(st, "drift_ke_change", r.drift.ke_change);
+  h5.attr(st, "accel_fraction", r.accel_fraction);
+
+  const InclineSeries& S = r.series;
+  const std::string se = g + "/series";
+  h5.dataset(se + "/t", S.t, "time since the tilt");
+  h5.dataset(se + "/flow_rate", S.flow_rate, "area flux per unit width, sum pi r^2 v_x / Lx");
+  h5.dataset(se + "/ke", S.ke, "kinetic energy per mobile grain / (<m> g <D>)");
+  h5.dataset(se + "/sweeps_mean", S.sweeps_mean);
+  h5.dataset(se + "/sweeps_max", S.sweeps_max);
+  h5.dataset(se + "/capped", S.capped, "steps at the sweep cap in the row");
+  h5.dataset(se + "/max_overlap", S.max_overlap, "<D>");
+  h5.dataset(se + "/contacts", S.contacts);
+  h5.dataset(se + "/rebuild_every", S.rebuild_every, "steps");
+  h5.dataset(se + "/averaging", S.averaging, "1 inside the averaging window");
+
+  if (!r.profiles.value.y.empty()) {
+    const auto& P = r.profiles.value;
+    const std::string pr = g + "/profiles";
+    const double D = pt.material.mean_diameter();
+    std::vector<double> yD;
+    for (double y : P.y) yD.push_back(y / D);
+    h5.dataset(pr + "/y", P.y, "length, slab centre");
+    h5.dataset(pr + "/y_over_D", yD, "mean diameters");
+    const std::map<std::string, const std::vector<double>*> base = {
+        {"nu", &P.nu}, {"count", &P.count}, {"ux", &P.ux}, {"T", &P.T}, {"gd", &P.gd}, {"sxx", &P.sxx},
+        {"sxy", &P.sxy}, {"syx", &P.syx}, {"syy", &P.syy}, {"sxx_kin", &P.sxx_kin}, {"syy_kin", &P.syy_kin},
+        {"sxy_kin", &P.sxy_kin}, {"p", &P.p}, {"sigma", &P.sigma}, {"N1", &P.N1}, {"M", &P.M}};
+    for (const auto& [k, v] : base) h5.dataset(pr + "/" + k, *v);
+    for (const auto& [k, v] : r.profiles.col) h5.dataset(pr + "/" + k, v);
+    for (const auto& [k, v] : r.profiles.err) h5.dataset(pr + "/" + k + "_err", v);
+    const std::string b = g + "/bulk";
+    h5.attr(b, "y_surface", r.y_surface);
+    h5.attr(b, "y_lo", r.bulk_lo);
+    h5.attr(b, "y_hi", r.bulk_hi);
+    h5.attr(b, "slabs", static_cast<std::int64_t>(r.bulk_slabs.size()));
+    h5.attr(b, "blocks", static_cast<std::int64_t>(r.blocks));
+    h5.attr(b, "T_slope", r.T_slope);
+    h5.attr(b, "T_intercept", r.T_intercept);
+    h5.attr(b, "T_fit_rms", r.T_fit_rms);
+    h5.attr(b, "tan_theta", std::tan(pt.incline.theta_deg * std::numbers::pi / 180.0));
+    for (const auto& [name, me] : r.bulk) {
+      h5.attr(b, name, me.mean);
+      h5.attr(b, name + "_err", me.error);
+      h5.attr(b, name + "_n", static_cast<std::int64_t>(me.n));
+      h5.attr(b, name + "_block", static_cast<std::int64_t>(me.block_size));
+    }
+  }
+  const std::string d = g + "/diagnostics";
+  h5.attr(d, "steps", static_cast<std::int64_t>(r.steps));
+  h5.attr(d, "capped_fraction", r.capped_fraction);
+  h5.attr(d, "max_overlap_over_D", r.max_overlap_over_D);
+  h5.attr(d, "max_step_over_skin", r.max_step_over_skin);
+  h5.attr(d, "max_shear_step", r.max_shear_step);
+  h5.attr(d, "rebuild_every", r.rebuild_every);
+  h5.attr(d, "sweeps_mean", r.sweeps_mean);
+}
+
+void write_incline_profiles_table(const std::string& path, const InclineResult& r,
+                                  const std::vector<std::string>& header_lines) {
+  const auto& P = r.profiles.value;
+  const auto& E = r.profiles.err;
+  const auto& C = r.profiles.col;
+  const double D = r.point.material.mean_diameter();
+  std::vector<double> yD, in_bulk(P.y.size(), 0.0);
+  for (double y : P.y) yD.push_back(y / D);
+  for (int s : r.bulk_slabs) in_bulk[static_cast<std::size_t>(s)] = 1.0;
+  io::write_table(path,
+                  {"y_over_D", "nu", "nu_err", "ux", "ux_err", "T", "T_err", "gd", "gd_err", "gd_over_sqrtT",
+                   "gd_over_sqrtT_err", "p", "p_err", "sigma", "sigma_err", "syy", "syy_err", "p_weight",
+                   "sigma_weight", "sigma_over_p", "sigma_over_p_err", "T_over_p", "T_over_p_err", "N1", "N1_err",
+                   "count", "in_bulk"},
+                  {yD, P.nu, E.at("nu"), P.ux, E.at("ux"), P.T, E.at("T"), P.gd, E.at("gd"), C.at("gd_over_sqrtT"),
+                   E.at("gd_over_sqrtT"), P.p, E.at("p"), P.sigma, E.at("sigma"), P.syy, E.at("syy"),
+                   C.at("p_weight"), C.at("sigma_weight"), C.at("sigma_over_p"), E.at("sigma_over_p"),
+                   C.at("T_over_p"), E.at("T_over_p"), P.N1, E.at("N1"), P.count, in_bulk},
+                  header_lines);
+}
+
+void write_incline_series_table(const std::string& path, const InclineResult& r,
+                                const std::vector<std::string>& header_lines) {
+  const InclineSeries& S = r.series;
+  const double tD = std::sqrt(r.point.material.mean_diameter() / r.point.incline.g);
+  std::vector<double> t_over_tD;
+  for (double t : S.t) t_over_tD.push_back(t / tD);
+  io::write_table(path, {"t", "t_over_tD", "flow_rate", "ke", "sweeps_mean", "max_overlap", "averaging"},
+                  {S.t, t_over_tD, S.flow_rate, S.ke, S.sweeps_mean, S.max_overlap, S.averaging}, header_lines);
+}
+
+std::string summarize(const InclineResult& r) {
+  char buf[900];
+  if (r.bulk.empty()) {
+    std::snprintf(buf, sizeof buf, "%s [%s] steps=%lld wall=%.1fs", r.message.c_str(), to_string(r.status),
+                  static_cast<long long>(r.steps), r.wall_seconds);
+    return buf;
+  }
+  auto m = [&](const char* k) { return r.bulk.at(k); };
+  const double tan_t = std::tan(r.point.incline.theta_deg * std::numbers::pi / 180.0);
+  std::snprintf(buf, sizeof buf,
+                "%s [%s]; N=%zu surface %.2f <D>, bulk [%.1f, %.1f] <D>: nu=%.4f(%.2g) sigma/p=%.4f(%.2g) "
+                "sigma/Syy=%.4f(%.2g) tan=%.4f T/p=%.4g(%.2g) gd/sqrtT=%.4f(%.2g) N1=%.4f(%.2g) Syy/weight=%.4f(%.2g) "
+                "T fit rms %.2g, accel %.2g%%; sweeps %.1f, capped %.3g%%, overlap %.2g <D>, step/skin %.2g, dt*gd %.2g, rebuild "
+                "every %.1f; deposition %.1fs, run %.1fs",
+                r.message.c_str(), to_string(r.status), r.pile.n_mobile, r.y_surface / r.point.material.mean_diameter(),
+                r.bulk_lo / r.point.material.mean_diameter(), r.bulk_hi / r.point.material.mean_diameter(),
+                m("nu").mean, m("nu").error, m("sigma_over_p").mean, m("sigma_over_p").error,
+                m("sigma_over_syy").mean, m("sigma_over_syy").error, tan_t, m("T_over_p").mean, m("T_over_p").error,
+                m("gd_over_sqrtT").mean, m("gd_over_sqrtT").error, m("N1").mean, m("N1").error,
+                m("syy_over_weight").mean, m("syy_over_weight").error, r.T_fit_rms, 100 * r.accel_fraction, r.sweeps_mean,
+                100 * r.capped_fraction, r.max_overlap_over_D, r.max_step_over_skin, r.max_shear_step,
+                r.rebuild_every, r.deposition_seconds, r.wall_seconds);
+  return buf;
+}
+
+}  // namespace cdrheo::app
