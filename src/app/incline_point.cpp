@@ -9,6 +9,7 @@
 
 #include "app/progress.hpp"
 #include "core/error.hpp"
+#include "io/stats_io.hpp"
 #include "io/table.hpp"
 
 namespace cdrheo::app {
@@ -553,12 +554,7 @@ void write_incline_point(io::H5Writer& h5, const std::string& group, const Incli
     h5.attr(b, "T_intercept", r.T_intercept);
     h5.attr(b, "T_fit_rms", r.T_fit_rms);
     h5.attr(b, "tan_theta", std::tan(pt.incline.theta_deg * std::numbers::pi / 180.0));
-    for (const auto& [name, me] : r.bulk) {
-      h5.attr(b, name, me.mean);
-      h5.attr(b, name + "_err", me.error);
-      h5.attr(b, name + "_n", static_cast<std::int64_t>(me.n));
-      h5.attr(b, name + "_block", static_cast<std::int64_t>(me.block_size));
-    }
+    io::write_mean_errors(h5, b, r.bulk);
   }
   const std::string d = g + "/diagnostics";
   h5.attr(d, "steps", static_cast<std::int64_t>(r.steps));

@@ -10,6 +10,7 @@
 #include "app/progress.hpp"
 #include "app/shear_store.hpp"
 #include "core/error.hpp"
+#include "io/stats_io.hpp"
 #include "io/table.hpp"
 #include "scene/packing.hpp"
 
@@ -202,12 +203,7 @@ void write_shear_point(io::H5Writer& h5, const std::string& group, const ShearPo
   h5.dataset(g + "/series/alpha", r.alpha);
 
   const std::string st = g + "/steady";
-  for (const auto& [name, me] : r.steady) {
-    h5.attr(st, name, me.mean);
-    h5.attr(st, name + "_err", me.error);
-    h5.attr(st, name + "_n", static_cast<std::int64_t>(me.n));
-    h5.attr(st, name + "_block", static_cast<std::int64_t>(me.block_size));
-  }
+  io::write_mean_errors(h5, st, r.steady);
   const std::string d = g + "/diagnostics";
   h5.attr(d, "steps", static_cast<std::int64_t>(r.steps));
   h5.attr(d, "capped_fraction", r.capped_fraction);

@@ -1,0 +1,16 @@
+#pragma once
+// Steady values with their errors as HDF5 attributes of one group:
+// <name>, <name>_err (standard error), <name>_n (samples), <name>_block
+// (block size). Shared by the shear and incline writers.
+#include <map>
+#include <string>
+
+#include "io/h5file.hpp"
+#include "measure/block_average.hpp"
+
+namespace cdrheo::io {
+
+void write_mean_errors(H5Writer& h5, const std::string& group,
+                       const std::map<std::string, measure::MeanError>& values);
+
+}  // namespace cdrheo::io
