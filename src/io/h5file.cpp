@@ -377,4 +377,53 @@ std::pair<std::size_t, std::size_t> H5Reader::shape2d(const std::string& path) c
   return {s[0], s[1]};
 }
 
+std::vector<std::size_t> H5Reader::shape(const std::string& path) const {
+  H5Handle d = open_dataset(path);
+  const std::vector<hsize_t> s = dims(d.get());
+  return std::vector<std::size_t>(s.begin(), s.end());
+}
+
+std::vector<H5Reader::Member> H5Reader::members(const std::string& group) const {
+  const std::string p = normalize(group);
+  if (!has(p)) throw Error(quote(path_) + " has no group " + quote(p));
+  H5Handle g(H5Gopen2(file_.get(), p.c_str(), H5P_DEFAULT), H5Gclose);
+  if (!g.valid()) throw Error(quote(path_) + ": " + quote(p) + " is not a group");
+  std::vector<Member> out;
+  // H5Literate and H5L_info_t name the same version in HDF5 1.10 and later;
+  // the kind comes from opening the object, which works in every version.
+  auto visit = [](hid_t gid, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    Kind kind = Kind::other;
+    H5Handle o(H5Oopen(gid, name, H5P_DEFAULT), H5Oclose);
+    if (o.valid()) {
+      const H5I_type_t t = H5Iget_type(o.get());
+      kind = t == H5I_GROUP ? Kind::group : t == H5I_DATASET ? Kind::dataset : Kind::other;
+    }
+    static_cast<std::vector<Member>*>(data)->push_back({name, kind});
+    return 0;
+  };
+  hsize_t idx = 0;
+  if (H5Literate(g.get(), H5_INDEX_NAME, H5_ITER_INC, &idx, visit, &out) < 0)
+    throw Error(quote(path_) + ": cannot list group " + quote(p));
+  return out;
+}
+
+std::vector<std::string> H5Reader::attr_names(const std::string& object) const {
+  H5Handle o = open_object(object);
+  std::vector<std::string> out;
+  auto visit = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->push_back(name);
+    return 0;
+  };
+  hsize_t idx = 0;
+  if (H5Aiterate2(o.get(), H5_INDEX_NAME, H5_ITER_INC, &idx, visit, &out) < 0)
+    throw Error(quote(path_) + ": cannot list the attributes of " + quote(normalize(object)));
+  return out;
+}
+
+bool H5Reader::attr_is_string(const std::string& object, const std::string& name) const {
+  H5Handle a = open_attr(object, name);
+  H5Handle type(H5Aget_type(a.get()), H5Tclose);
+  return H5Tget_class(type.get()) == H5T_STRING;
+}
+
 }  // namespace cdrheo::io

@@ -132,6 +132,21 @@ class H5Reader {
   std::vector<std::int64_t> read_ints(const std::string& path) const;
   // {rows, cols} of a 2-D dataset.
   std::pair<std::size_t, std::size_t> shape2d(const std::string& path) const;
+  // Shape of a dataset of any rank ({} for a scalar dataset).
+  std::vector<std::size_t> shape(const std::string& path) const;
+
+  // Listing, for tools that walk a file they did not write (report, layout check).
+  enum class Kind { group, dataset, other };
+  struct Member {
+    std::string name;  // link name inside the group
+    Kind kind;
+  };
+  // Members of a group, in name order.
+  std::vector<Member> members(const std::string& group) const;
+  // Attribute names of a group or dataset, in name order.
+  std::vector<std::string> attr_names(const std::string& group_or_dataset) const;
+  // True if the scalar attribute holds a string, false if it holds a number.
+  bool attr_is_string(const std::string& group_or_dataset, const std::string& name) const;
 
  private:
   H5Handle open_object(const std::string& path) const;

@@ -15,7 +15,6 @@
 #include "core/error.hpp"
 
 namespace cdrheo::io {
-namespace {
 
 std::vector<std::string> split_words(const std::string& line) {
   std::istringstream in(line);
@@ -23,6 +22,8 @@ std::vector<std::string> split_words(const std::string& line) {
   for (std::string w; in >> w;) out.push_back(w);
   return out;
 }
+
+namespace {
 
 bool has_space(const std::string& s) {
   return s.find_first_of(" \t\r\n\v\f") != std::string::npos;

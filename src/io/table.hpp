@@ -26,4 +26,7 @@ struct Table {
 // Reads a table written by write_table (blank lines are skipped).
 Table read_table(const std::string& path);
 
+// The whitespace-separated words of a line.
+std::vector<std::string> split_words(const std::string& line);
+
 }  // namespace cdrheo::io
