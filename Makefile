@@ -5,7 +5,7 @@ PRESET ?= quick
 JOBS   ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build test test-unit figures golden bench stress clean
+.PHONY: all deps build test test-unit figures report golden bench stress clean
 
 all: build
 
@@ -25,9 +25,13 @@ test: build
 test-unit: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L unit
 
-# Every figure driver that exists; PRESET=paper for the paper's sizes.
+# Every figure driver that exists; PRESET=paper for the paper's sizes. Ends with the report.
 figures: build
 	JOBS=$(JOBS) paper_scripts/run_figures.sh $(BUILD) $(PRESET)
+
+# out/report/index.html and report.pdf from whatever out/ holds now.
+report: build
+	paper_scripts/make_report.sh $(BUILD)
 
 # Deliberate regeneration of golden/ from the quick presets (review the diff).
 golden: build

@@ -5,24 +5,32 @@ set -euo pipefail
 pkgs=(cmake g++ make pkg-config git
       libeigen3-dev libgsl-dev libhdf5-dev hdf5-tools
       libgtest-dev libcli11-dev gnuplot-nox)
-missing=()
-for p in "${pkgs[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -eq 0 ]; then
+# Installed without their recommends: headless Chromium checks the report page
+# and prints it to PDF; its recommends (systemd, avahi, ...) are not needed.
+lean_pkgs=(chromium)
+missing_of() {
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
+  done
+}
+mapfile -t missing < <(missing_of "${pkgs[@]}")
+mapfile -t missing_lean < <(missing_of "${lean_pkgs[@]}")
+if [ ${#missing[@]} -eq 0 ] && [ ${#missing_lean[@]} -eq 0 ]; then
   exit 0
 fi
 if [ "${1:-}" = "--check" ]; then
-  echo "missing packages: ${missing[*]}" >&2
+  echo "missing packages: ${missing[*]} ${missing_lean[*]}" >&2
   exit 1
 fi
 if [ "$(id -u)" -eq 0 ]; then
-  echo "deps: installing ${missing[*]}" >&2
+  echo "deps: installing ${missing[*]} ${missing_lean[*]}" >&2
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
-  apt-get install -y -qq "${missing[@]}" >/dev/null
+  [ ${#missing[@]} -eq 0 ] || apt-get install -y -qq "${missing[@]}" >/dev/null
+  [ ${#missing_lean[@]} -eq 0 ] || apt-get install -y -qq --no-install-recommends "${missing_lean[@]}" >/dev/null
 else
   echo "deps: missing packages; run as root:" >&2
-  echo "  sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+  [ ${#missing[@]} -eq 0 ] || echo "  sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+  [ ${#missing_lean[@]} -eq 0 ] || echo "  sudo apt-get install -y --no-install-recommends ${missing_lean[*]}" >&2
   exit 1
 fi

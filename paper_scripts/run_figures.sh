@@ -13,8 +13,12 @@ if [ ${#drivers[@]} -eq 0 ]; then echo "run_figures: no figure drivers in $build
 # threads on an oversubscribed machine would slow everything down).
 threads=$(( $(nproc) / jobs )); [ "$threads" -ge 1 ] || threads=1
 start=$(date +%s)
+status=0
 printf '%s\n' "${drivers[@]}" | xargs -P "$jobs" -I{} sh -c \
   'name=$(basename "$1"); "$1" --preset "$2" --out "$3/out/$name" --threads "$4" --quiet || { echo "run_figures: $name failed" >&2; exit 255; }' \
-  _ {} "$preset" "$top" "$threads"
+  _ {} "$preset" "$top" "$threads" || status=$?
 echo "figures ($preset preset) done in $(( $(date +%s) - start )) s:"
 for d in "${drivers[@]}"; do n=$(basename "$d"); ls "$top/out/$n/$n.png" 2>/dev/null || echo "  missing: $n.png"; done
+# The report shows what exists, also after a failure (missing figures: "not run").
+"$top/paper_scripts/make_report.sh" "$build" || status=$?
+exit "$status"
