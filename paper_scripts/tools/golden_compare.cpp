@@ -47,9 +47,23 @@ int promote(const std::string& candidate_path, const std::string& reference_path
 
 }  // namespace
 
+constexpr const char* kUsage =
+    "Usage: golden_compare REFERENCE CANDIDATE\n"
+    "       golden_compare --promote CANDIDATE REFERENCE\n"
+    "Compares a golden candidate with the reviewed reference (exit 0 all keys within the\n"
+    "reference's tolerances, 1 a mismatch, 2 bad usage or unreadable files), or makes the\n"
+    "candidate the reference with a fresh header (what `make golden` calls).\n"
+    "Options:\n"
+    "  -h,--help                   Print this help message and exit\n"
+    "  --promote CANDIDATE REFERENCE   write CANDIDATE's keys to REFERENCE [off]\n";
+
 int main(int argc, char** argv) {
   try {
     const std::string first = argc > 1 ? argv[1] : "";
+    if (argc == 2 && (first == "--help" || first == "-h")) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
     if (argc == 4 && first == "--promote") return promote(argv[2], argv[3]);
     if (argc == 3 && first.rfind("--", 0) != 0) return compare(argv[1], argv[2]);
     throw cdrheo::Error("usage: golden_compare REFERENCE CANDIDATE | golden_compare --promote CANDIDATE REFERENCE");

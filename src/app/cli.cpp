@@ -99,10 +99,24 @@ CommonOptions& Cli::common() {
   entries_.back().opt->type_name("DIR");
   entries_.back().show = [this] { return common_.out.empty() ? "out/" + program_ : common_.out; };
   add_integer<std::uint64_t>("--seed", common_.seed, 0, "random seed", "");
-  add_integer<int>("--threads", common_.threads, 0, "worker threads", "0 = all cores");
+  add_integer<int>("--threads", common_.threads, 0,
+                   "worker threads: a sweep runs its points in parallel, a single run splits its solver",
+                   "0 = all cores for a sweep, 1 for a single run");
   add_flag("--quiet", common_.quiet, "no progress output");
   add_flag("--no-plot", common_.no_plot, "skip plotting");
   return common_;
+}
+
+void Cli::set_help(const std::string& name, const std::string& help, const std::string& units) {
+  require_not_parsed(name);
+  for (auto& e : entries_)
+    if (e.opt->check_lname(name.substr(name.find_first_not_of('-')))) {
+      e.help = help;
+      e.units = units;
+      e.opt->description(describe(e.help, e.show(), e.units));
+      return;
+    }
+  throw std::logic_error("Cli::set_help: no option " + name);
 }
 
 void Cli::add_real(const std::string& name, double& var, const std::string& help,

@@ -60,6 +60,10 @@ class Cli {
   void add_choice(const std::string& name, std::string& var, std::vector<std::string> choices,
                   const std::string& help);
 
+  // Replaces the help text and units of an option registered earlier (e.g. a
+  // common option whose meaning is narrower in one driver).
+  void set_help(const std::string& name, const std::string& help, const std::string& units = "");
+
   // apply(preset) sets preset-dependent defaults; runs in parse() step 2.
   void on_preset(std::function<void(const std::string& preset)> apply);
 

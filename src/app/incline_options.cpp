@@ -27,6 +27,8 @@ void apply_incline_preset(const std::string& preset, InclinePoint& pt) {
 
 void add_incline_options(Cli& cli, InclinePoint& pt) {
   pt.incline.relax = 1.5;  // as the shear runs: about 2x fewer sweeps than plain Gauss-Seidel here too
+  cli.common();  // --threads must exist to be described
+  cli.set_help("--threads", "worker threads: unused, one incline run is serial", "");
   cli.add_range("--theta", pt.incline.theta_deg, 0.0, 90.0, "incline angle", "degrees", false, true);
   cli.add_nonneg("--mu", pt.incline.mu, "Coulomb friction coefficient (grains and base)", "dimensionless");
   cli.add_positive("--H", pt.pile.H_D, "pile height (sets the number of grains at the fill packing fraction)",

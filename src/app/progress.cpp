@@ -37,6 +37,11 @@ std::string format_duration(double s, bool fine) {
   return buf;
 }
 
+std::string eta_suffix(double elapsed, std::size_t done, std::size_t total) {
+  if (done == 0 || done >= total) return "";
+  return "  ETA " + format_duration(elapsed * static_cast<double>(total - done) / static_cast<double>(done));
+}
+
 Progress::Progress(std::string label, double total, bool quiet, std::string unit)
     : label_(std::move(label)),
       unit_(std::move(unit)),

@@ -37,4 +37,9 @@ class Progress {
 // "19 s", "22.1 s" (fine), "4.2 min", "1.3 h".
 std::string format_duration(double seconds, bool fine = false);
 
+// For work done in items that finish in any order (sweep points):
+// "  ETA 1.4 min" from the elapsed wall time and the share done; "" when
+// nothing or everything is done.
+std::string eta_suffix(double elapsed_seconds, std::size_t done, std::size_t total);
+
 }  // namespace cdrheo::app

@@ -1,12 +1,14 @@
 #include "app/shear_sweep.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <mutex>
 #include <thread>
 
+#include "app/progress.hpp"
 #include "app/shear_store.hpp"
 #include "core/error.hpp"
 
@@ -47,6 +49,7 @@ SweepOutcome run_sweep(const std::vector<ShearPoint>& points, const SweepOptions
   o.results.resize(points.size());
   o.failed.resize(points.size());
   std::vector<char> was_cached(points.size(), 0);
+  const auto start = std::chrono::steady_clock::now();
   std::atomic<std::size_t> next{0}, done{0};
   std::exception_ptr failure;
   std::mutex report;
@@ -59,9 +62,11 @@ SweepOutcome run_sweep(const std::vector<ShearPoint>& points, const SweepOptions
         std::lock_guard<std::mutex> lock(report);
         ++done;
         if (!opt.quiet)
-          std::fprintf(stderr, "[%s] point %zu/%zu (nu=%.3f mu=%.2f) %s\n", opt.label.c_str(), done.load(),
+          std::fprintf(stderr, "[%s] point %zu/%zu (nu=%.3f mu=%.2f) %s%s\n", opt.label.c_str(), done.load(),
                        points.size(), points[k].nu, points[k].shear.mu,
-                       was_cached[k] ? "from cache" : ("computed in " + std::to_string(static_cast<int>(o.results[k].wall_seconds)) + " s").c_str());
+                       was_cached[k] ? "from cache" : ("computed in " + std::to_string(static_cast<int>(o.results[k].wall_seconds)) + " s").c_str(),
+                       eta_suffix(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                                  done.load(), points.size()).c_str());
       } catch (const Error& e) {  // this point cannot run (e.g. the packing jams): the others go on
         std::lock_guard<std::mutex> lock(report);
         o.failed[k] = e.what();

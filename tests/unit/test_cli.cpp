@@ -205,12 +205,28 @@ TEST(Cli, HelpListsEveryOptionWithDefaultAndUnit) {
   EXPECT_EQ(r.rc, 0);
   EXPECT_EQ(r.err, "");
   for (const char* s : {"--preset {quick,paper}", "[quick]", "--out DIR", "[out/prog]", "--seed INT",
-                        "random seed [1]", "--threads INT", "[0] (0 = all cores)", "--quiet", "--no-plot",
+                        "random seed [1]", "--threads INT", "[0] (0 = all cores for a sweep, 1 for a single run)", "--quiet", "--no-plot",
                         "--nu FLOAT", "packing fraction in (0, 0.9) [0.8] (dimensionless)", "--dt FLOAT",
                         "time step [0.001] (s)", "--strain FLOAT", "total shear strain [1] (1)",
                         "--mu FLOAT", "[0.3]", "--N INT", "number of grains [100]", "--flag",
                         "a switch [off]", "--name TEXT", "a name [abc]", "--mode {a,b}", "a mode [a]"})
     EXPECT_NE(r.out.find(s), std::string::npos) << "missing '" << s << "' in\n" << r.out;
+}
+
+TEST(Cli, SetHelpRewritesAnOptionsTextAndRejectsUnknownNames) {
+  testing::internal::CaptureStdout();
+  Args args{"--help"};
+  const int rc = cdrheo::app::run_main("prog", args.argc(), args.argv(), [](Cli& cli) {
+    cli.common();
+    cli.set_help("--threads", "unused here", "none");
+    EXPECT_THROW(cli.set_help("--no-such-option", "x"), std::logic_error);
+    cli.parse();
+    return 0;
+  });
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(rc, 0);
+  EXPECT_NE(out.find("unused here [0] (none)"), std::string::npos) << out;
+  EXPECT_EQ(out.find("all cores"), std::string::npos) << out;
 }
 
 TEST(Cli, HelpShowsPresetDefaults) {
