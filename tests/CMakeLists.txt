@@ -9,7 +9,8 @@ foreach(ref ${CDRHEO_GOLDEN_FILES})
              COMMAND ${CMAKE_COMMAND} -DDRIVER=$<TARGET_FILE:${name}> -DOUTDIR=${CMAKE_BINARY_DIR}/golden_out/${name}
                      -DREFERENCE=${ref} -DCOMPARE=$<TARGET_FILE:golden_compare>
                      -P ${CMAKE_SOURCE_DIR}/tests/golden/run_golden.cmake)
-    set_tests_properties(golden_${name} PROPERTIES LABELS golden TIMEOUT 600)
+    # The report and HDF5 layout tests read these outputs (fixture golden_outputs).
+    set_tests_properties(golden_${name} PROPERTIES LABELS golden TIMEOUT 600 FIXTURES_SETUP golden_outputs)
   endif()
 endforeach()
 
@@ -43,4 +44,36 @@ endif()
 if(TARGET shear_bench)
   add_test(NAME stress_fast COMMAND bash ${CMAKE_SOURCE_DIR}/bench/stress.sh ${CMAKE_BINARY_DIR} --fast)
   set_tests_properties(stress_fast PROPERTIES LABELS stress TIMEOUT 600)
+endif()
+
+# ---- Report, HDF5 layout and --help (labels report, docs, cli) ---------------
+# report_build writes a report from the golden tests' outputs (drawing the
+# figures with their plot.gp, since golden runs use --no-plot);
+# report_chromium loads it in headless Chromium and requires every image to
+# decode and every local link to resolve; report_chromium_selftest removes one
+# image from a copy and requires the check to name it, so the check can fail.
+if(TARGET report AND CDRHEO_BASH)
+  set(CDRHEO_REPORT_TEST_DIR ${CMAKE_BINARY_DIR}/report_test)
+  add_test(NAME report_build
+           COMMAND report --outputs ${CMAKE_BINARY_DIR}/golden_out --out ${CDRHEO_REPORT_TEST_DIR} --replot
+                   --golden ${CMAKE_SOURCE_DIR}/golden --catalog ${CMAKE_SOURCE_DIR}/docs/figures.tsv
+                   --bench ${CMAKE_SOURCE_DIR}/bench/results --figures ${CMAKE_SOURCE_DIR}/figures)
+  set_tests_properties(report_build PROPERTIES LABELS report TIMEOUT 300
+                       FIXTURES_REQUIRED golden_outputs FIXTURES_SETUP report_page)
+  add_test(NAME report_chromium COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/report/check_page.sh ${CDRHEO_REPORT_TEST_DIR})
+  add_test(NAME report_chromium_selftest
+           COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/report/check_detects_missing.sh ${CDRHEO_REPORT_TEST_DIR})
+  set_tests_properties(report_chromium report_chromium_selftest PROPERTIES LABELS report TIMEOUT 180
+                       FIXTURES_REQUIRED report_page)
+endif()
+# Every item of docs/hdf5_layout.md must be in the golden runs' HDF5 files.
+if(TARGET h5_layout_check)
+  add_test(NAME hdf5_layout
+           COMMAND h5_layout_check --doc ${CMAKE_SOURCE_DIR}/docs/hdf5_layout.md --outputs ${CMAKE_BINARY_DIR}/golden_out)
+  set_tests_properties(hdf5_layout PROPERTIES LABELS docs TIMEOUT 120 FIXTURES_REQUIRED golden_outputs)
+endif()
+# --help of every driver and tool lists the common options with defaults.
+if(CDRHEO_BASH)
+  add_test(NAME cli_help COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/cli/check_help.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(cli_help PROPERTIES LABELS cli TIMEOUT 120)
 endif()

@@ -1,0 +1,138 @@
+// The report's pieces: number formatting, the figure catalog, bench text
+// tables, HDF5 listing and summaries, and the layout doc reader/checker.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "io/h5file.hpp"
+#include "report/figure_catalog.hpp"
+#include "report/h5_layout.hpp"
+#include "report/h5_summary.hpp"
+#include "report/html.hpp"
+#include "report/text_table.hpp"
+
+namespace fs = std::filesystem;
+using namespace cdrheo;
+
+namespace {
+
+fs::path temp_file(const std::string& leaf, const std::string& text = "") {
+  const fs::path p = fs::temp_directory_path() / ("cdrheo-test-report-" + std::to_string(::getpid()) + "-" + leaf);
+  if (!text.empty()) std::ofstream(p) << text;
+  return p;
+}
+
+// A small file shaped like a shear output: provenance, a steady group with
+// errors, a sweep table with error columns and a fit group.
+fs::path write_sample_h5() {
+  const fs::path p = temp_file("sample.h5");
+  io::H5Writer h5(p.string());
+  h5.attr("/", "program", std::string("fig99_sample"));
+  h5.attr("/", "preset", std::string("quick"));
+  h5.attr("/steady", "p_over_gd2", 117.3);
+  h5.attr("/steady", "p_over_gd2_err", 2.9);
+  h5.attr("/steady", "lonely", 1.0);
+  h5.attr("/run", "trusted", std::int64_t{0});
+  h5.attr("/run", "distrust_reason", std::string("overlaps too large"));
+  h5.dataset("/mu0/nu", std::vector<double>{0.7, 0.8});
+  h5.dataset("/mu0/alpha", std::vector<double>{1.5, 2.8});
+  h5.dataset("/mu0/alpha_err", std::vector<double>{0.01, 0.02});
+  h5.dataset("/mu0/x", std::vector<double>{1, 2}, "length");
+  h5.attr("/fit_mu0", "b", 6.27);
+  h5.commit();
+  return p;
+}
+
+}  // namespace
+
+TEST(ReportHtml, ValueWithErrorRoundsToTheErrorsSecondDigit) {
+  EXPECT_EQ(report::with_error(1.2345, 0.0567), "1.235 ± 0.057");
+  EXPECT_EQ(report::with_error(5349, 160), "5350 ± 160");
+  EXPECT_EQ(report::with_error(0.0502, 0.0032), "0.0502 ± 0.0032");
+  EXPECT_EQ(report::with_error(3.0e-9, 2.5e-10), "(3.00 ± 0.25)e-09");
+  EXPECT_EQ(report::with_error(2.0, 0.0), "2");
+  EXPECT_EQ(report::escape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+  EXPECT_EQ(report::url("img/a b.png"), "img/a%20b.png");
+}
+
+TEST(ReportCatalog, ListsTheFourteenFiguresOfThePaper) {
+  const auto figs = report::read_figure_catalog(CDRHEO_SOURCE_DIR "/docs/figures.tsv");
+  ASSERT_EQ(figs.size(), 14u);
+  for (std::size_t k = 0; k < figs.size(); ++k) EXPECT_EQ(figs[k].number, static_cast<int>(k + 1));
+  EXPECT_EQ(report::driver_name(figs[3]), "fig04_scaledledata");
+  EXPECT_EQ(report::figure_number("fig13_alphavspacking"), 13);
+  EXPECT_EQ(report::figure_number("report"), 0);
+}
+
+TEST(ReportCatalog, RejectsMalformedLines) {
+  const auto bad = temp_file("bad.tsv", "1\tlepic\tcaption only\n");
+  EXPECT_THROW(report::read_figure_catalog(bad.string()), Error);
+  const auto twice = temp_file("twice.tsv", "1\ta\tb\tc\n1\td\te\tf\n");
+  EXPECT_THROW(report::read_figure_catalog(twice.string()), Error);
+  fs::remove(bad);
+  fs::remove(twice);
+}
+
+TEST(ReportTextTable, ReadsAStressTableWithCaseNamesAndMessages) {
+  const auto f = temp_file("stress.txt",
+                           "# stress table\n# status N nu\nnominal ran 400 0.8\n"
+                           "nu=0.84 stopped(rc=1): cannot reach packing fraction 0.84\n# cpu: x\n");
+  const auto t = report::read_text_table(f.string());
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"status", "N", "nu"}));
+  EXPECT_TRUE(t.leading_name);
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0].size(), 4u);
+  EXPECT_EQ(t.rows[1], (std::vector<std::string>{"nu=0.84", "stopped(rc=1): cannot reach packing fraction 0.84"}));
+  EXPECT_EQ(t.comments, (std::vector<std::string>{"stress table", "cpu: x"}));
+  EXPECT_NE(report::text_table_html(t).find("colspan=\"3\""), std::string::npos);
+  fs::remove(f);
+}
+
+TEST(ReportH5, ListsMembersAndAttributesAndFindsErrorPairs) {
+  const auto p = write_sample_h5();
+  io::H5Reader h5(p.string());
+  std::vector<std::string> names;
+  for (const auto& m : h5.members("/")) names.push_back(m.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"fit_mu0", "mu0", "run", "steady"}));
+  EXPECT_EQ(h5.attr_names("/steady"), (std::vector<std::string>{"lonely", "p_over_gd2", "p_over_gd2_err"}));
+  EXPECT_TRUE(h5.attr_is_string("/", "program"));
+
+  const auto s = report::summarize_h5(p.string());
+  ASSERT_EQ(s.values.size(), 1u);  // "lonely" has no error: not a key number
+  EXPECT_EQ(s.values[0].group, "/steady");
+  EXPECT_DOUBLE_EQ(s.values[0].error, 2.9);
+  ASSERT_EQ(s.tables.size(), 1u);
+  EXPECT_EQ(s.tables[0].names, (std::vector<std::string>{"alpha", "nu", "x"}));
+  EXPECT_EQ(s.tables[0].errors[0].size(), 2u);
+  ASSERT_EQ(s.fits.size(), 1u);
+  EXPECT_EQ(s.fits[0].group, "/fit_mu0");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("overlaps too large"), std::string::npos);
+  fs::remove(p);
+}
+
+TEST(ReportLayout, ExpandsBlocksAndReportsMissingItemsAndWrongUnits) {
+  const auto p = write_sample_h5();
+  const auto doc = temp_file("layout.md",
+                             "### Block `sweep`\n| path | kind | units | meaning |\n|---|---|---|---|\n"
+                             "| `nu` | dataset | | |\n| `x` | dataset | `metres` | |\n"
+                             "### `fig99_sample`\n| path | kind | units | meaning |\n|---|---|---|---|\n"
+                             "| `/@program` | attr | | |\n| `/steady@p_over_gd2` | stat | | |\n"
+                             "| `/mu0` | block:sweep | | |\n| `/absent` | group | | |\n");
+  const auto layout = report::read_layout(doc.string());
+  ASSERT_EQ(layout.drivers.count("fig99_sample"), 1u);
+  const auto& items = layout.drivers.at("fig99_sample");
+  ASSERT_EQ(items.size(), 6u);  // program, p_over_gd2, the /mu0 group, nu, x, absent
+  EXPECT_EQ(items[3].path, "/mu0/nu");
+  const auto problems = report::check_layout(p.string(), items);
+  // p_over_gd2_n and _block are missing, x has other units, /absent is missing.
+  ASSERT_EQ(problems.size(), 4u);
+  EXPECT_NE(problems[2].find("units 'length'"), std::string::npos) << problems[2];
+  EXPECT_NE(problems[3].find("/absent"), std::string::npos) << problems[3];
+  EXPECT_FALSE(report::list_layout(p.string(), items).empty());  // fit_mu0 etc. undocumented
+  fs::remove(p);
+  fs::remove(doc);
+}
