@@ -27,7 +27,8 @@ td.message { white-space: normal; }
 .scroll { overflow-x: auto; }
 details { margin: 0.3em 0; }
 code { font-size: 0.9em; }
-@media print { details > * { display: block; } .images img { max-height: 9cm; width: auto; max-width: 100%; } }
+@page { size: A4; margin: 1.5cm; }
+@media print { .images img { max-height: 9cm; width: auto; max-width: 100%; } }
 )";
   return css;
 }
