@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
     app::ShearPoint pt;
     app::add_shear_options(cli, pt);
     double gd_low = 1e-2, gd_high = 1e2;
-    cli.add_positive("--gd-low", gd_low, "shear rate of the top panel", "1/time");
-    cli.add_positive("--gd-high", gd_high, "shear rate of the bottom panel", "1/time");
+    cli.add_positive("--gamma-dot-low", gd_low, "shear rate of the top panel", "1/time");
+    cli.add_positive("--gamma-dot-high", gd_high, "shear rate of the bottom panel", "1/time");
     cli.parse();
     app::finish_shear_options(common, pt);
     const auto t0 = std::chrono::steady_clock::now();
