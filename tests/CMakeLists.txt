@@ -44,3 +44,11 @@ if(TARGET shear_bench)
   add_test(NAME stress_fast COMMAND bash ${CMAKE_SOURCE_DIR}/bench/stress.sh ${CMAKE_BINARY_DIR} --fast)
   set_tests_properties(stress_fast PROPERTIES LABELS stress TIMEOUT 600)
 endif()
+
+# Whole-driver determinism: byte-identical HDF5 and tables for 1, 2, 4 threads.
+if(TARGET fig05_soverpandeoversqrtTvsshear AND TARGET fig13_alphavspacking)
+  add_test(NAME determinism_threads
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism/run_threads.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/determinism_out)
+  set_tests_properties(determinism_threads PROPERTIES LABELS determinism TIMEOUT 600)
+endif()
