@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "app/snapshot_point.hpp"
 #include "app/figure_output.hpp"
 #include "app/sweeps.hpp"
 #include "core/error.hpp"
@@ -108,17 +109,9 @@ int main(int argc, char** argv) {
                   pt.nu, pt.shear.mu, pt.strain, pt.avg_from, pt.strain, pt.shear.dstrain, pt.shear.tol, band);
     app::FigureOutput out(cli, "fig01_lepic", inputs, CDRHEO_FIGURE_DIR);
 
-    app::SweepOptions so;
-    so.cache_dir = s.cache_dir;
-    so.threads = 1;
-    so.quiet = common.quiet;
-    so.label = "fig01";
-    const app::SweepOutcome o = app::run_sweep({pt}, so);
-    if (!o.failed[0].empty()) throw Error("the nu = " + std::to_string(pt.nu) + " point could not run: " + o.failed[0]);
-    const app::ShearPointResult& r = o.results[0];
-    if (r.snapshots.empty()) throw Error("the sweep point kept no snapshot (snapshots = 0)");
-    const std::string distrust = app::distrust_reason(r);
-    if (!distrust.empty()) std::fprintf(stderr, "fig01_lepic: warning: the point is not trusted: %s\n", distrust.c_str());
+    const app::SnapshotPoint sp = app::load_snapshot_point(pt, s.cache_dir, "fig01_lepic", common.quiet);
+    const app::ShearPointResult& r = sp.result;
+    const std::string& distrust = sp.distrust;
 
     // Speed ratios of every snapshot: the scatter of their means sets the
     // tolerance of the one drawn (the last).

@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "app/snapshot_point.hpp"
 #include "app/figure_output.hpp"
 #include "app/sweeps.hpp"
 #include "core/error.hpp"
@@ -399,17 +400,9 @@ int main(int argc, char** argv) {
                   st.cutoff, st.black_fraction, st.link_gap, st.per_neighbour ? 1 : 0);
     app::FigureOutput out(cli, "fig12_stzfs", inputs, CDRHEO_FIGURE_DIR);
 
-    app::SweepOptions so;
-    so.cache_dir = sw.cache_dir;
-    so.threads = 1;
-    so.quiet = common.quiet;
-    so.label = "fig12";
-    const app::SweepOutcome o = app::run_sweep({pt}, so);
-    if (!o.failed[0].empty()) throw Error("the nu = " + std::to_string(pt.nu) + " point could not run: " + o.failed[0]);
-    const app::ShearPointResult& r = o.results[0];
-    if (r.snapshots.empty()) throw Error("the sweep point kept no snapshot (snapshots = 0)");
-    const std::string distrust = app::distrust_reason(r);
-    if (!distrust.empty()) std::fprintf(stderr, "fig12_stzfs: warning: the point is not trusted: %s\n", distrust.c_str());
+    const app::SnapshotPoint sp = app::load_snapshot_point(pt, sw.cache_dir, "fig12_stzfs", common.quiet);
+    const app::ShearPointResult& r = sp.result;
+    const std::string& distrust = sp.distrust;
     const std::size_t N = pt.n;
 
     // ---- every snapshot (the last one is the figure)
