@@ -46,6 +46,14 @@ if(TARGET shear_bench)
   set_tests_properties(stress_fast PROPERTIES LABELS stress TIMEOUT 600)
 endif()
 
+# Whole-driver determinism: byte-identical HDF5 and tables for 1, 2, 4 threads.
+if(TARGET fig05_soverpandeoversqrtTvsshear AND TARGET fig13_alphavspacking)
+  add_test(NAME determinism_threads
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism/run_threads.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/determinism_out)
+  set_tests_properties(determinism_threads PROPERTIES LABELS determinism TIMEOUT 600)
+endif()
+
 # ---- Report, HDF5 layout and --help (labels report, docs, cli) ---------------
 # report_build writes a report from the golden tests' outputs (drawing the
 # figures with their plot.gp, since golden runs use --no-plot);
