@@ -5,7 +5,7 @@ PRESET ?= quick
 JOBS   ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build test test-unit figures golden bench stress clean
+.PHONY: all deps build test test-unit figures golden bench bench-peers stress clean
 
 all: build
 
@@ -35,6 +35,13 @@ golden: build
 
 bench: build
 	bench/run.sh $(BUILD)
+
+# cdrheo against Siconos fc2d NSGS and LAMMPS soft disks, one run (not in `make test`);
+# installs the two peers' Debian packages here only. PEERS: set-ups (default vendored copy).
+PEERS ?= bench/peers
+bench-peers: build
+	@paper_scripts/deps.sh lammps libsiconos-numerics-dev
+	bench/peers.sh $(BUILD) $(PEERS)
 
 # Numerical-stability table (bench/results/stress.txt); a fast subset runs in `make test`.
 stress: build
