@@ -12,8 +12,9 @@
 //    --repeats (wall and thread CPU seconds); check the error is the same.
 // 3. Own stopping rule: the largest tolerance of the ladder 10^(-k/2) whose
 //    stopping rule (sum|dP| <= tol sum|P|) ends at or below the target, timed.
-// 4. With Siconos' solution: relative differences of the contact velocities u
-//    and of the body velocities v = v_free + M^-1 H^T r.
+// 4. With Siconos' solution: differences (max and 2-norm) of the contact velocities
+//    u, on the scale of q, and of the body velocities v = v_free + M^-1 H^T r, on
+//    the scale of v_free.
 // Prints one table row (header with --header).
 #include <time.h>
 
@@ -113,15 +114,24 @@ Solution read_solution(const std::string& path, std::size_t nc) {
   return s;
 }
 
-// max_k |a_k - b_k| over max_k |b_k|, over pairs of components.
-double rel_diff(const std::vector<const std::vector<double>*>& a, const std::vector<const std::vector<double>*>& b) {
-  double d = 0, m = 0;
+using Components = std::vector<const std::vector<double>*>;
+
+struct Diff {
+  double max = 0, rms = 0;  // max|a - b| / max|s| and |a - b|_2 / |s|_2 over all components
+};
+// Difference of a and b on the scale of s (b itself, or the free velocities:
+// a settled pile's solution velocities are near zero, so the free ones set the scale).
+Diff rel_diff(const Components& a, const Components& b, const Components& s) {
+  double d = 0, m = 0, d2 = 0, s2 = 0;
   for (std::size_t c = 0; c < a.size(); ++c)
     for (std::size_t k = 0; k < b[c]->size(); ++k) {
-      d = std::max(d, std::abs((*a[c])[k] - (*b[c])[k]));
-      m = std::max(m, std::abs((*b[c])[k]));
+      const double e = (*a[c])[k] - (*b[c])[k], v = (*s[c])[k];
+      d = std::max(d, std::abs(e));
+      m = std::max(m, std::abs(v));
+      d2 += e * e;
+      s2 += v * v;
     }
-  return m > 0 ? d / m : d;
+  return {m > 0 ? d / m : d, s2 > 0 ? std::sqrt(d2 / s2) : std::sqrt(d2)};
 }
 
 }  // namespace
@@ -151,7 +161,7 @@ int main(int argc, char** argv) {
     if (header)
       std::printf("# label nc mu relax target_err | cdrheo: sweeps wall_s cpu_s ns_per_update err | own rule: tol sweeps "
                   "wall_s err | siconos: sweeps wall_s cpu_s ns_per_update(cpu) err_recomputed | cpu_ratio wall_ratio "
-                  "du_rel dv_rel\n");
+                  "du_max du_rms dv_max dv_rms\n");
     const io::Fc2dProblem p = io::read_fc2d_problem(problem);
     const std::size_t nc = p.contacts.size();
     Fc2dSystem s = make_fc2d_system(p, mu > 0);
@@ -172,7 +182,7 @@ int main(int argc, char** argv) {
       std::vector<double> un, ut, wun, wut;
       contact_velocities(s, un, ut);
       io::fc2d_apply_w(p, s.contacts.pn, s.contacts.pt, wun, wut);
-      const double d = rel_diff({&un, &ut}, {&wun, &wut});
+      const double d = rel_diff({&un, &ut}, {&wun, &wut}, {&wun, &wut}).max;
       if (d > 1e-10) throw Error("u = H v differs from u = W r + q by " + std::to_string(d) + " (relative)");
     }
 
@@ -205,26 +215,32 @@ int main(int argc, char** argv) {
     }
 
     // 4. against Siconos' solution
-    double du = NAN, dv = NAN, sic_err = NAN;
+    Diff du{NAN, NAN}, dv{NAN, NAN};
+    double sic_err = NAN;
     if (!solution.empty()) {
       const Solution sol = read_solution(solution, nc);
       sic_err = natural_map_error({sol.rn, sol.rt}, {sol.un, sol.ut}, {p.qn, p.qt}, mu);
-      du = rel_diff({&un, &ut}, {&sol.un, &sol.ut});
+      du = rel_diff({&un, &ut}, {&sol.un, &sol.ut}, {&p.qn, &p.qt});
       Fc2dSystem ss = make_fc2d_system(p, true);  // friction path: applies r_t (zero when mu = 0)
       ss.contacts.pn = sol.rn;
       ss.contacts.pt = sol.rt;
       apply_impulses(ss.contacts, ss.grains, true);
-      std::vector<double> srw(ss.grains.size());
+      std::vector<double> srw(ss.grains.size()), fvx(ss.grains.size()), fvy(fvx), frw(fvx);
       for (std::size_t a = 0; a < srw.size(); ++a) srw[a] = ss.grains.r[a] * ss.grains.w[a];
-      dv = rel_diff({&vx, &vy, &rw}, {&ss.grains.vx, &ss.grains.vy, &srw});
+      for (std::size_t a = 0; a < p.bodies.size(); ++a) {
+        fvx[a] = p.bodies[a].vx;
+        fvy[a] = p.bodies[a].vy;
+        frw[a] = p.bodies[a].r * p.bodies[a].w;
+      }
+      dv = rel_diff({&vx, &vy, &rw}, {&ss.grains.vx, &ss.grains.vy, &srw}, {&fvx, &fvy, &frw});
     }
     const double ns = 1e9 * t.cpu / (static_cast<double>(sweeps) * nc);
     const double sic_ns = sic_sweeps > 0 ? 1e9 * sic_cpu / (static_cast<double>(sic_sweeps) * nc) : NAN;
     std::printf("%s %zu %g %g %.3e | %ld %.4g %.4g %.2f %.3e | %.3g %d %.4g %.3e | %ld %.4g %.4g %.1f %.3e | %.1f %.1f "
-                "%.2e %.2e\n",
+                "%.2e %.2e %.2e %.2e\n",
                 label.c_str(), nc, mu, relax, target, sweeps, t.wall, t.cpu, ns, err, own_tol, own_sweeps, own.wall,
                 own_err, sic_sweeps, sic_seconds, sic_cpu, sic_ns, sic_err, sic_cpu > 0 ? sic_cpu / t.cpu : NAN,
-                sic_seconds > 0 ? sic_seconds / t.wall : NAN, du, dv);
+                sic_seconds > 0 ? sic_seconds / t.wall : NAN, du.max, du.rms, dv.max, dv.rms);
     return 0;
   });
 }

@@ -20,19 +20,21 @@ res="$top/bench/results"
 mkdir -p "$work" "$res"
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 
-# Strains of the LAMMPS runs (transient, then averaged) and of the cdrheo runs.
+# Strains of the LAMMPS runs (transient, then averaged; kappa 1e6 costs 3x kappa 1e5
+# per strain, so it averages less) and of the cdrheo runs.
 LMP_TRANSIENT=${LMP_TRANSIENT:-1}
 LMP_MEASURE=${LMP_MEASURE:-20}
+LMP_MEASURE_STIFFEST=${LMP_MEASURE_STIFFEST:-8}
 CD_STRAIN=${CD_STRAIN:-22}
 CD_AVG_FROM=${CD_AVG_FROM:-2}
 # cdrheo settings dt*gamma_dot:tolerance compared with LAMMPS (default 1e-3:1e-4).
-CD_POINTS=${CD_POINTS:-"1e-3:1e-4 3e-3:1e-4 5e-3:1e-4 5e-3:1e-3"}
+CD_POINTS=${CD_POINTS:-"1e-3:1e-4 1e-3:1e-3 2e-3:1e-3 3e-3:1e-4 5e-3:1e-3"}
 
 PEERS_PARTS=${PEERS_PARTS:-"siconos lammps"}
 part() { case " $PEERS_PARTS " in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 
 machine() {
-  echo "# machine: $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), $(nproc) cores, $(uname -srm)"
+  echo "# machine: $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), $(getconf _NPROCESSORS_ONLN) cores, $(uname -srm)"
   echo "# date: $(date -u '+%Y-%m-%d %H:%M UTC'), load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "# code: $(git -C "$top" describe --always --dirty 2>/dev/null || echo unknown)"
 }
@@ -54,15 +56,17 @@ out="$res/peers_siconos.txt"
   echo "# fewest sweeps that reach Siconos' error (calibrated, then timed without error checks),"
   echo "# and (own rule) its own stopping rule at the largest tolerance 10^(-k/2) that reaches it."
   echo "# relax 1 = plain Gauss-Seidel (Siconos' algorithm), 1.5 = cdrheo's default over-relaxation."
-  echo "# ns_per_update = CPU s / (sweeps * contacts). du_rel, dv_rel: max difference of contact"
-  echo "# velocities u and body velocities (vx, vy, R w) from Siconos' solution, over their max."
+  echo "# ns_per_update = CPU s / (sweeps * contacts). du: difference of the contact velocities u"
+  echo "# from Siconos' solution on the scale of q (max over max|q|, 2-norm over |q|); dv: the same"
+  echo "# for the body velocities (vx, vy, R w) on the scale of the free velocities."
   echo "# label = problem:tol:info (info 1 = Siconos stopped at its iteration cap)."
 } > "$out"
 solve_case() {  # problem mus tols
   local prob=$1 mus=$2 tols=$3
+  local log="siconos_${prob}_mu${mus}_tol${tols}.log"
   mkdir -p "sol_$prob"
-  ./peer_fc2d solve "$prob.txt" 200000 0 "sol_$prob" sbm "$mus" "$tols" | tee "siconos_$prob.log"
-  grep '^sbm' "siconos_$prob.log" | while read -r store mu tol nc iters secs info serr ferr rest; do
+  ./peer_fc2d solve "$prob.txt" 200000 0 "sol_$prob" sbm "$mus" "$tols" | tee "$log"
+  grep '^sbm' "$log" | while read -r store mu tol nc iters secs info serr ferr rest; do
     cpu=$(echo "$rest" | sed 's/.*cpu=//')
     for relax in 1 1.5; do
       hdr=--header
@@ -74,8 +78,12 @@ solve_case() {  # problem mus tols
     done
   done
 }
-solve_case disks400 0.4,0 1e-4,1e-6,1e-8
-solve_case disks2500 0.4,0 1e-4,1e-6
+# Siconos at mu = 0 needs 18x more sweeps for 1e-6 than for 1e-4 on 400 disks (and hits
+# its cap at 1e-8); on 2500 disks mu = 0 stays at 1e-4 to keep the run short.
+solve_case disks400 0.4 1e-4,1e-6,1e-8
+solve_case disks400 0 1e-4,1e-6
+solve_case disks2500 0.4 1e-4,1e-6
+solve_case disks2500 0 1e-4
 echo "# load average at end: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$out"
 cat "$out"
 fi
@@ -94,8 +102,11 @@ timed() {  # name command...: wall, user, sys seconds of the command and its chi
 }
 timed prep python3 run.py prep 2500 0.80 0 1.61e5 2 2
 tags=()
-for kn in 1.61e5 1.61e6 1.61e7; do  # kappa = kn / (p d) ~ 1e3, 1e4, 1e5
-  timed "meas_$kn" python3 run.py meas 2500 0.80 0 "$kn" "$LMP_TRANSIENT" "$LMP_MEASURE"
+for kn in 1.61e5 1.61e6 1.61e7 1.61e8; do  # kappa = kn / (p d) ~ 1e3, 1e4, 1e5, 1e6
+  measure=$LMP_MEASURE
+  [ "$kn" = 1.61e8 ] && measure=$LMP_MEASURE_STIFFEST
+  timed "meas_$kn" python3 run.py meas 2500 0.80 0 "$kn" "$LMP_TRANSIENT" "$measure"
+  echo "$LMP_TRANSIENT $measure" > "meas_$kn.strains"
   tags+=("N2500_nu0.80_mu0_kn$(python3 -c "print('%.3g' % $kn)")")
 done
 python3 analyze.py "${tags[@]}" | tee analyze.txt
@@ -112,8 +123,7 @@ for point in $CD_POINTS; do
 done
 {
   machine
-  python3 "$top/bench/peers/lammps_vs_cdrheo.py" "$lw" "$work/cdrheo" "$LMP_TRANSIENT" "$LMP_MEASURE" "$CD_STRAIN" \
-    $CD_POINTS
+  python3 "$top/bench/peers/lammps_vs_cdrheo.py" "$lw" "$work/cdrheo" "$CD_STRAIN" $CD_POINTS
   echo "# load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
 } > "$res/peers_lammps.txt"
 cat "$res/peers_lammps.txt"

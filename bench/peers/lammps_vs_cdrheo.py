@@ -2,9 +2,10 @@
 """Table for `make bench-peers`, part 2: LAMMPS soft disks against cdrheo on simple
 shear, N = 2500, nu = 0.80, mu = 0 (bench/peers.sh runs both, then calls this).
 
-usage: lammps_vs_cdrheo.py LAMMPS_DIR CDRHEO_DIR LMP_TRANSIENT LMP_MEASURE CD_STRAIN POINT...
+usage: lammps_vs_cdrheo.py LAMMPS_DIR CDRHEO_DIR CD_STRAIN POINT...
 LAMMPS_DIR holds analyze.txt (analyze.py's output), meas_<kn>.time (/usr/bin/time
-'%e %U %S' of run.py meas) and runs/log_meas_<tag>.lammps; CDRHEO_DIR/<dt:tol>/ holds
+'%e %U %S' of run.py meas), meas_<kn>.strains (transient and averaged strain) and
+runs/log_meas_<tag>.lammps; CDRHEO_DIR/<dt:tol>/ holds
 shear_bench.txt and time. Costs per unit strain: whole process (LAMMPS: restart,
 transient and average; cdrheo: packing from scratch, transient and average) and the
 steady loop alone (LAMMPS: its measurement loop; cdrheo: shear_bench's wall time
@@ -19,8 +20,8 @@ import sys
 # issue-6 work-precision study, as given with the task): mean and standard error.
 REF = {"p": (117.3, 2.9), "sp": (0.3001, 0.0018)}
 
-lw, cw, s_tr, s_me, cd_strain = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
-points = sys.argv[6:]
+lw, cw, cd_strain = sys.argv[1], sys.argv[2], float(sys.argv[3])
+points = sys.argv[4:]
 
 
 def times(path):
@@ -44,8 +45,9 @@ for line in open(os.path.join(lw, "analyze.txt")):
     cpu_use = re.findall(r"([0-9.]+)% CPU use", log)
     loop_wall, loop_cpu = float(loops[-1][0]), float(loops[-1][0]) * float(cpu_use[-1]) / 100
     strain_m = float(f[4])
-    wall, cpu = times(os.path.join(lw, "meas_%s.time" % ("%.3g" % kn).replace("e+0", "e")))
-    strain = s_tr + s_me
+    name = os.path.join(lw, "meas_%s" % ("%.3g" % kn).replace("e+0", "e"))
+    wall, cpu = times(name + ".time")
+    strain = sum(map(float, open(name + ".strains").read().split()))
     rows.append(("lammps", "kappa=%.2g" % kappa, strain, wall / strain, cpu / strain, loop_wall / strain_m,
                  loop_cpu / strain_m, float(f[5]), float(f[6]), float(f[7]), float(f[8]), 2 * float(f[9]),
                  float(f[12])))
