@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # Installs the Debian packages cdrheo needs (as root), or prints the command.
-# Usage: paper_scripts/deps.sh [--check]
+# Extra packages after the options are added to the list (`make bench-peers`
+# passes the peers' lammps and libsiconos-numerics-dev that way).
+# Usage: paper_scripts/deps.sh [--check] [EXTRA_PACKAGE...]
 set -euo pipefail
+check=
+if [ "${1:-}" = "--check" ]; then check=1; shift; fi
 pkgs=(cmake g++ make pkg-config git
       libeigen3-dev libgsl-dev libhdf5-dev hdf5-tools
-      libgtest-dev libcli11-dev gnuplot-nox)
+      libgtest-dev libcli11-dev gnuplot-nox "$@")
 # Installed without their recommends: headless Chromium checks the report page
 # and prints it to PDF; its recommends (systemd, avahi, ...) are not needed.
 lean_pkgs=(chromium)
@@ -18,7 +22,7 @@ mapfile -t missing_lean < <(missing_of "${lean_pkgs[@]}")
 if [ ${#missing[@]} -eq 0 ] && [ ${#missing_lean[@]} -eq 0 ]; then
   exit 0
 fi
-if [ "${1:-}" = "--check" ]; then
+if [ -n "$check" ]; then
   echo "missing packages: ${missing[*]} ${missing_lean[*]}" >&2
   exit 1
 fi
