@@ -31,15 +31,22 @@ struct InclineSweepSettings {
   std::string cache_dir = "out/cache";
   unsigned threads = 1;                     // points in parallel
   bool quiet = false;
+  // Command-line text of the angle lists ("8,12,16"), set by the preset and
+  // --thetas-mu0 / --thetas-mu, parsed by finish_incline_sweep_options.
+  std::string thetas_mu0_text, thetas_mu_text;
 };
 
 // quick: H = 20 <D> (the figure-8 quick point), shorter windows, a few angles
 // each side of the steady range; paper: H = 50 <D>, 2-degree steps across it.
+// Enough on its own (without a Cli) to run the preset's sweep.
 void apply_incline_sweep_preset(const std::string& preset, InclineSweepSettings& s);
 
-// --H --Lx --dt --t-max --t-avg --block-time --bulk-margin --tol --max-sweeps
-// --relax --thetas-mu0 --thetas-mu --mu-frictional --incline-cache, preset-aware.
-void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s);
+// --incline-H --incline-Lx --incline-dt --incline-t-max --incline-t-avg
+// --incline-block-time --incline-bulk-margin --incline-tol --incline-max-sweeps
+// --thetas-mu0 --thetas-mu --mu-frictional, preset-aware (all incline ones
+// prefixed --incline-, beside the shear sweep's options), and --cache unless
+// cache_option is false (a driver that also runs shear sweeps shares theirs).
+void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_option = true);
 
 // After cli.parse(): seed, threads (resolve_threads) and quiet from the
 // common options; checks every point (check_incline_point).

@@ -1,11 +1,13 @@
 #include "app/shear_store.hpp"
 
 #include <cstdio>
-#include <filesystem>
+#include <iterator>
 
+#include "app/point_cache.hpp"
 #include "core/error.hpp"
 #include "io/h5file.hpp"
 #include "io/provenance.hpp"
+#include "io/stats_io.hpp"
 
 namespace cdrheo::app {
 
@@ -13,15 +15,6 @@ namespace {
 
 const char* kSteadyNames[] = {"p_over_gd2",    "sigma_over_gd2", "T_over_gd2", "sigma_over_p",    "gd_over_sqrtT",
                               "T_over_p",      "N1",             "alpha",      "inertial_number", "sweeps"};
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
 
 }  // namespace
 
@@ -107,9 +100,7 @@ std::string point_key(const ShearPoint& pt) {
 }
 
 std::string point_file(const std::string& cache_dir, const ShearPoint& pt) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%016llx.h5", static_cast<unsigned long long>(fnv1a(point_key(pt))));
-  return (std::filesystem::path(cache_dir) / name).string();
+  return cache_file(cache_dir, point_key(pt));
 }
 
 void save_point(const std::string& path, const ShearPointResult& r) {
@@ -150,14 +141,7 @@ ShearPointResult load_point(const std::string& path) {
 
   r.series = read_series(h5, "/series");
   r.alpha = h5.read_doubles("/series/alpha");
-  for (const char* n : kSteadyNames) {
-    measure::MeanError me{};
-    me.mean = h5.attr_double("/steady", n);
-    me.error = h5.attr_double("/steady", std::string(n) + "_err");
-    me.n = static_cast<std::size_t>(h5.attr_int("/steady", std::string(n) + "_n"));
-    me.block_size = static_cast<std::size_t>(h5.attr_int("/steady", std::string(n) + "_block"));
-    r.steady[n] = me;
-  }
+  r.steady = io::read_mean_errors(h5, "/steady", {std::begin(kSteadyNames), std::end(kSteadyNames)});
   r.steps = h5.attr_int("/diagnostics", "steps");
   r.capped_fraction = h5.attr_double("/diagnostics", "capped_fraction");
   r.max_overlap_over_D = h5.attr_double("/diagnostics", "max_overlap_over_D");
@@ -169,10 +153,8 @@ ShearPointResult load_point(const std::string& path) {
 }
 
 std::optional<ShearPointResult> load_cached(const std::string& path, const ShearPoint& pt) {
-  if (!std::filesystem::exists(path)) return std::nullopt;
+  if (!cache_key_matches(path, point_key(pt))) return std::nullopt;
   try {
-    io::H5Reader h5(path);
-    if (!h5.has_attr("/", "cache_key") || h5.attr_string("/", "cache_key") != point_key(pt)) return std::nullopt;
     return load_point(path);
   } catch (const Error& e) {
     std::fprintf(stderr, "warning: ignoring unreadable cache file: %s\n", e.what());

@@ -14,4 +14,18 @@ void write_mean_errors(H5Writer& h5, const std::string& group,
   }
 }
 
+std::map<std::string, measure::MeanError> read_mean_errors(const H5Reader& h5, const std::string& group,
+                                                           const std::vector<std::string>& names) {
+  std::map<std::string, measure::MeanError> out;
+  for (const auto& name : names) {
+    measure::MeanError me{};
+    me.mean = h5.attr_double(group, name);
+    me.error = h5.attr_double(group, name + "_err");
+    me.n = static_cast<std::size_t>(h5.attr_int(group, name + "_n"));
+    me.block_size = static_cast<std::size_t>(h5.attr_int(group, name + "_block"));
+    out[name] = me;
+  }
+  return out;
+}
+
 }  // namespace cdrheo::io

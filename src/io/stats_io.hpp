@@ -4,6 +4,7 @@
 // (block size). Shared by the shear and incline writers.
 #include <map>
 #include <string>
+#include <vector>
 
 #include "io/h5file.hpp"
 #include "measure/block_average.hpp"
@@ -12,5 +13,9 @@ namespace cdrheo::io {
 
 void write_mean_errors(H5Writer& h5, const std::string& group,
                        const std::map<std::string, measure::MeanError>& values);
+
+// Reads back what write_mean_errors wrote for each name (bit-exact).
+std::map<std::string, measure::MeanError> read_mean_errors(const H5Reader& h5, const std::string& group,
+                                                           const std::vector<std::string>& names);
 
 }  // namespace cdrheo::io

@@ -1,0 +1,364 @@
+#include "app/incline_sweep.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "app/incline_options.hpp"
+#include "app/parallel_points.hpp"
+#include "app/point_cache.hpp"
+#include "core/error.hpp"
+#include "io/provenance.hpp"
+#include "io/stats_io.hpp"
+#include "io/table.hpp"
+
+namespace cdrheo::app {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+constexpr FlowStatus kStatuses[] = {FlowStatus::steady,       FlowStatus::stopped,      FlowStatus::creeping,
+                                    FlowStatus::accelerating, FlowStatus::decelerating, FlowStatus::drifting};
+
+FlowStatus status_from_string(const std::string& s, const std::string& file) {
+  for (FlowStatus f : kStatuses)
+    if (s == to_string(f)) return f;
+  throw Error("'" + file + "': unknown flow status '" + s + "'");
+}
+
+// Canonical text of every input that changes an incline point, plus the code version.
+std::string incline_point_key(const InclinePoint& pt) {
+  char buf[1400];
+  const InclineParams& q = pt.incline;
+  const PileOptions& p = pt.pile;
+  std::snprintf(buf, sizeof buf,
+                "cdrheo-incline-point v1; theta=%.17g g=%.17g dt=%.17g mu=%.17g tol=%.17g max_sweeps=%d relax=%.17g "
+                "skin=%.17g order=%d; Lx=%.17g H=%.17g fill=%.17g insert=%.17g ke_rest=%.17g max_settle=%.17g; "
+                "seed=%llu settle_dt=%.17g t_max=%.17g t_min=%.17g steady_tol=%.17g accel_tol=%.17g ke_flow=%.17g "
+                "t_avg=%.17g block=%.17g series_dt=%.17g sample_every=%d slab=%.17g margin=%.17g; "
+                "mean_radius=%.17g relative_width=%.17g; code=%s",
+                q.theta_deg, q.g, q.dt, q.mu, q.tol, q.max_sweeps, q.relax, q.skin, q.contact_order, p.Lx_D, p.H_D,
+                p.nu_fill, p.insert_fraction, p.ke_rest, p.max_settle_time, static_cast<unsigned long long>(pt.seed),
+                pt.settle_dt, pt.t_max, pt.t_min, pt.steady_tol, pt.accel_tol, pt.ke_flow, pt.t_avg, pt.block_time,
+                pt.series_dt, pt.sample_every, pt.slab_D, pt.bulk_margin_D, pt.material.mean_radius,
+                pt.material.relative_width, io::code_version().c_str());
+  return buf;
+}
+
+// The summary of a finished run; load_summary() reads the same fields back
+// from its cache file with the same arithmetic, so both give the same bits.
+InclineSweepPoint summary_of(const InclineResult& r) {
+  InclineSweepPoint s;
+  const InclinePoint& pt = r.point;
+  s.theta_deg = pt.incline.theta_deg;
+  s.mu = pt.incline.mu;
+  s.H_D = pt.pile.H_D;
+  s.status = r.status;
+  s.message = r.message;
+  if (r.status == FlowStatus::steady)
+    for (const auto& q : incline_sweep_quantities()) s.bulk[q] = r.bulk.at(q);
+  s.t_steady = r.t_steady;
+  s.accel_fraction = r.accel_fraction;
+  s.y_surface_D = r.profiles.value.y.empty() ? kNaN : r.y_surface / pt.material.mean_diameter();
+  s.capped_fraction = r.capped_fraction;
+  s.max_overlap_over_D = r.max_overlap_over_D;
+  s.sweeps_mean = r.sweeps_mean;
+  s.n_mobile = r.pile.n_mobile;
+  return s;
+}
+
+InclineSweepPoint load_summary(const std::string& path) {
+  io::H5Reader h5(path);
+  InclineSweepPoint s;
+  s.theta_deg = h5.attr_double("/params", "theta_deg");
+  s.mu = h5.attr_double("/params", "mu");
+  s.H_D = h5.attr_double("/params", "H_D");
+  s.status = status_from_string(h5.attr_string("/steady", "status"), path);
+  s.message = h5.attr_string("/steady", "message");
+  if (s.status == FlowStatus::steady) s.bulk = io::read_mean_errors(h5, "/bulk", incline_sweep_quantities());
+  s.t_steady = h5.attr_double("/steady", "t_steady");
+  s.accel_fraction = h5.attr_double("/steady", "accel_fraction");
+  const double D = 2.0 * h5.attr_double("/params", "mean_radius");
+  s.y_surface_D = h5.has_attr("/bulk", "y_surface") ? h5.attr_double("/bulk", "y_surface") / D : kNaN;
+  s.capped_fraction = h5.attr_double("/diagnostics", "capped_fraction");
+  s.max_overlap_over_D = h5.attr_double("/diagnostics", "max_overlap_over_D");
+  s.sweeps_mean = h5.attr_double("/diagnostics", "sweeps_mean");
+  s.n_mobile = static_cast<std::size_t>(h5.attr_int("/deposition", "n_mobile"));
+  return s;
+}
+
+void save_result(const std::string& path, const InclineResult& r) {
+  io::H5Writer h5(path);
+  h5.attr("/", "cache_key", incline_point_key(r.point));
+  h5.attr("/", "code_version", io::code_version());
+  write_incline_point(h5, "/", r);
+  h5.commit();
+}
+
+// "8, 12,16" -> {8, 12, 16}; every entry a finite angle in (0, 90).
+std::vector<double> parse_angles(const std::string& text, const char* option) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double v = kNaN;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && item[used] == ' ') ++used;
+    if (used == 0 || used != item.size() || !std::isfinite(v) || !(v > 0 && v < 90))
+      throw Error(std::string(option) + ": '" + item + "' is not an angle in (0, 90) degrees (give a list like 8,12,16)");
+    out.push_back(v);
+  }
+  if (out.empty() || text.back() == ',')
+    throw Error(std::string(option) + ": '" + text + "' is not a list of angles (give a list like 8,12,16)");
+  return out;
+}
+
+std::string join_angles(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%s%g", s.empty() ? "" : ",", x);
+    s += b;
+  }
+  return s;
+}
+
+}  // namespace
+
+double InclineSweepPoint::tan_theta() const { return std::tan(theta_deg * std::numbers::pi / 180.0); }
+
+std::vector<std::size_t> InclineSweepOutcome::steady_points() const {
+  std::vector<std::size_t> k;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].steady()) k.push_back(i);
+  return k;
+}
+
+double InclineSweepOutcome::lowest_steady_deg() const {
+  double lo = kNaN;
+  for (std::size_t k : steady_points())
+    if (!(points[k].theta_deg >= lo)) lo = points[k].theta_deg;
+  return lo;
+}
+
+double InclineSweepOutcome::highest_steady_deg() const {
+  double hi = kNaN;
+  for (std::size_t k : steady_points())
+    if (!(points[k].theta_deg <= hi)) hi = points[k].theta_deg;
+  return hi;
+}
+
+const std::vector<std::string>& incline_sweep_quantities() {
+  static const std::vector<std::string> q = {"nu",     "sigma_over_p",    "gd_over_sqrtT",     "T_over_p",
+                                             "sigma_over_syy", "N1", "syy_over_weight", "sigma_over_weight",
+                                             "p_over_weight"};
+  return q;
+}
+
+void apply_incline_sweep_preset(const std::string& preset, InclineSweepSettings& s) {
+  apply_incline_preset(preset, s.base);
+  s.base.incline.relax = 1.5;  // as the single incline runs (add_incline_options)
+  s.base.keep_snapshot = false;
+  s.mu_frictional = 0.4;
+  if (preset == "paper") {
+    // The paper does not list its angles: 2-degree steps from below the
+    // lowest steady angle to above the highest one of the quick sweep.
+    s.theta_frictionless = {4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24};
+    s.theta_frictional = {14, 16, 18, 20, 22, 24, 26, 28, 30};
+  } else {
+    // One angle that stops and one that accelerates on each side of the
+    // steady range (first-pass scan: mu = 0 steady 8-20 deg, mu = 0.4 20-26).
+    s.base.t_avg = 60.0;
+    s.base.t_max = 400.0;
+    s.theta_frictionless = {4, 10, 14, 18, 26};
+    s.theta_frictional = {14, 21, 24, 32};
+  }
+  s.thetas_mu0_text = join_angles(s.theta_frictionless);
+  s.thetas_mu_text = join_angles(s.theta_frictional);
+}
+
+void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_option) {
+  InclinePoint& b = s.base;
+  if (cache_option) cli.add_string("--cache", s.cache_dir, "folder of cached sweep points");
+  cli.add_string("--thetas-mu0", s.thetas_mu0_text, "incline angles of the mu = 0 sweep, degrees, comma-separated");
+  cli.add_string("--thetas-mu", s.thetas_mu_text, "incline angles of the frictional sweep, degrees, comma-separated");
+  cli.add_positive("--mu-frictional", s.mu_frictional, "friction coefficient of the frictional incline sweep",
+                   "dimensionless");
+  cli.add_positive("--incline-H", b.pile.H_D, "incline pile height", "mean diameters <D> = 1.4");
+  cli.add_positive("--incline-Lx", b.pile.Lx_D, "incline strip width, periodic in x", "mean diameters");
+  cli.add_positive("--incline-dt", b.incline.dt, "incline time step", "sqrt(length/g); sqrt(<D>/g) = 1.183");
+  cli.add_positive("--incline-t-max", b.t_max, "give up on a steady incline flow this long after the tilt",
+                   "sqrt(length/g)");
+  cli.add_positive("--incline-t-avg", b.t_avg, "incline averaging time once steady", "sqrt(length/g)");
+  cli.add_positive("--incline-block-time", b.block_time, "incline profile block length for error bars",
+                   "sqrt(length/g)");
+  cli.add_nonneg("--incline-bulk-margin", b.bulk_margin_D, "incline bulk: this far from the base and the surface",
+                 "mean diameters");
+  cli.add_positive("--incline-tol", b.incline.tol, "incline NLGS relative tolerance", "dimensionless");
+  cli.add_count("--incline-max-sweeps", b.incline.max_sweeps, 1, "incline NLGS sweep cap per step");
+  cli.on_preset([&s](const std::string& preset) { apply_incline_sweep_preset(preset, s); });
+}
+
+void finish_incline_sweep_options(const CommonOptions& common, InclineSweepSettings& s) {
+  s.base.seed = common.seed;
+  s.threads = resolve_threads(common.threads);
+  s.quiet = common.quiet;
+  s.theta_frictionless = parse_angles(s.thetas_mu0_text, "--thetas-mu0");
+  s.theta_frictional = parse_angles(s.thetas_mu_text, "--thetas-mu");
+  for (bool f : {false, true})
+    for (const auto& p : angle_sweep(s, f)) check_incline_point(p);
+}
+
+std::vector<InclinePoint> angle_sweep(const InclineSweepSettings& s, bool frictional) {
+  std::vector<InclinePoint> pts;
+  for (double theta : frictional ? s.theta_frictional : s.theta_frictionless) {
+    InclinePoint p = s.base;
+    p.incline.theta_deg = theta;
+    p.incline.mu = frictional ? s.mu_frictional : 0.0;
+    p.keep_snapshot = false;
+    pts.push_back(p);
+  }
+  return pts;
+}
+
+InclineSweepOutcome run_incline_points(const std::vector<InclinePoint>& points, const InclineSweepSettings& s,
+                                       const std::string& label) {
+  InclineSweepOutcome o;
+  o.points.resize(points.size());
+  std::vector<char> was_cached(points.size(), 0);
+  const unsigned workers = std::max(1u, std::min<unsigned>(s.threads, static_cast<unsigned>(points.size())));
+  std::size_t done = 0;
+  const auto failed = parallel_points(
+      points.size(), s.threads,
+      [&](std::size_t k) {
+        const InclinePoint& pt = points[k];
+        const std::string key = incline_point_key(pt);
+        const std::string path = cache_file(s.cache_dir, key);
+        InclineResult r;
+        was_cached[k] = load_or_compute(
+            path, key, [&] { o.points[k] = load_summary(path); },
+            [&] {
+              char name[64];
+              std::snprintf(name, sizeof name, "theta=%g mu=%g H=%g", pt.incline.theta_deg, pt.incline.mu,
+                            pt.pile.H_D);
+              r = run_incline_point(pt, name, s.quiet || workers > 1);
+              o.points[k] = summary_of(r);
+            },
+            [&] { save_result(path, r); });
+        o.points[k].cache_file = path;
+      },
+      [&](std::size_t k, const std::string& failure) {
+        if (s.quiet) return;
+        const InclinePoint& pt = points[k];
+        if (!failure.empty()) {
+          std::fprintf(stderr, "[%s] point theta=%g mu=%g failed: %s\n", label.c_str(), pt.incline.theta_deg,
+                       pt.incline.mu, failure.c_str());
+          return;
+        }
+        ++done;
+        std::fprintf(stderr, "[%s] point %zu/%zu (theta=%g mu=%g H=%g) %s: %s\n", label.c_str(), done, points.size(),
+                     pt.incline.theta_deg, pt.incline.mu, pt.pile.H_D, was_cached[k] ? "from cache" : "computed",
+                     to_string(o.points[k].status));
+      });
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!failed[k].empty()) {
+      InclineSweepPoint& p = o.points[k];
+      p = InclineSweepPoint{};
+      p.theta_deg = points[k].incline.theta_deg;
+      p.mu = points[k].incline.mu;
+      p.H_D = points[k].pile.H_D;
+      p.failed = failed[k];
+      p.message = failed[k];
+      continue;
+    }
+    (was_cached[k] ? o.cached : o.computed)++;
+  }
+  return o;
+}
+
+InclineSweepOutcome run_incline_sweep(const InclineSweepSettings& s, bool frictional) {
+  char label[32];
+  std::snprintf(label, sizeof label, "incline mu=%g", frictional ? s.mu_frictional : 0.0);
+  return run_incline_points(angle_sweep(s, frictional), s, label);
+}
+
+namespace {
+
+double status_code(const InclineSweepPoint& p) {
+  return p.failed.empty() ? static_cast<double>(static_cast<int>(p.status)) : -1.0;
+}
+
+// The per-point columns shared by the table and the HDF5 datasets.
+std::vector<std::pair<std::string, std::vector<double>>> sweep_columns(const InclineSweepOutcome& o) {
+  std::vector<std::pair<std::string, std::vector<double>>> c;
+  auto col = [&](const std::string& name, auto f) {
+    std::vector<double> v;
+    for (const auto& p : o.points) v.push_back(f(p));
+    c.emplace_back(name, std::move(v));
+  };
+  col("theta_deg", [](const InclineSweepPoint& p) { return p.theta_deg; });
+  col("mu", [](const InclineSweepPoint& p) { return p.mu; });
+  col("H_D", [](const InclineSweepPoint& p) { return p.H_D; });
+  col("status", status_code);
+  col("steady", [](const InclineSweepPoint& p) { return p.steady() ? 1.0 : 0.0; });
+  col("tan_theta", [](const InclineSweepPoint& p) { return p.tan_theta(); });
+  for (const auto& q : incline_sweep_quantities()) {
+    col(q, [&](const InclineSweepPoint& p) { return p.steady() ? p.bulk.at(q).mean : kNaN; });
+    col(q + "_err", [&](const InclineSweepPoint& p) { return p.steady() ? p.bulk.at(q).error : kNaN; });
+  }
+  col("t_steady", [](const InclineSweepPoint& p) { return p.t_steady; });
+  col("accel_fraction", [](const InclineSweepPoint& p) { return p.accel_fraction; });
+  col("y_surface_D", [](const InclineSweepPoint& p) { return p.y_surface_D; });
+  col("n_mobile", [](const InclineSweepPoint& p) { return static_cast<double>(p.n_mobile); });
+  col("capped_fraction", [](const InclineSweepPoint& p) { return p.capped_fraction; });
+  col("max_overlap_over_D", [](const InclineSweepPoint& p) { return p.max_overlap_over_D; });
+  col("sweeps_mean", [](const InclineSweepPoint& p) { return p.sweeps_mean; });
+  return c;
+}
+
+std::string status_name(const InclineSweepPoint& p) { return p.failed.empty() ? to_string(p.status) : "failed"; }
+
+}  // namespace
+
+void write_incline_sweep_table(const std::string& path, const InclineSweepOutcome& o,
+                               const std::vector<std::string>& header) {
+  std::vector<std::string> hdr = header;
+  hdr.push_back("status codes: -1 failed, 0 steady, 1 stopped, 2 creeping, 3 accelerating, 4 decelerating, 5 drifting");
+  char line[96];
+  std::snprintf(line, sizeof line, "steady angles: %g to %g deg", o.lowest_steady_deg(), o.highest_steady_deg());
+  hdr.push_back(line);
+  for (const auto& p : o.points) {
+    std::snprintf(line, sizeof line, "theta=%g mu=%g H=%g %s: ", p.theta_deg, p.mu, p.H_D, status_name(p).c_str());
+    hdr.push_back(line + p.message);
+  }
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> cols;
+  for (auto& [n, v] : sweep_columns(o)) {
+    names.push_back(n);
+    cols.push_back(std::move(v));
+  }
+  io::write_table(path, names, cols, hdr);
+}
+
+void write_incline_sweep_h5(io::H5Writer& h5, const std::string& group, const InclineSweepOutcome& o) {
+  const std::string g = group == "/" ? "" : group;
+  for (const auto& [n, v] : sweep_columns(o)) h5.dataset(g + "/" + n, v);
+  h5.attr(g.empty() ? "/" : g, "status_codes",
+          "-1 failed, 0 steady, 1 stopped, 2 creeping, 3 accelerating, 4 decelerating, 5 drifting");
+  h5.attr(g.empty() ? "/" : g, "steady_range_lo_deg", o.lowest_steady_deg());
+  h5.attr(g.empty() ? "/" : g, "steady_range_hi_deg", o.highest_steady_deg());
+  for (std::size_t k = 0; k < o.points.size(); ++k) {
+    h5.attr(g.empty() ? "/" : g, "status_" + std::to_string(k), status_name(o.points[k]));
+    h5.attr(g.empty() ? "/" : g, "message_" + std::to_string(k), o.points[k].message);
+  }
+}
+
+}  // namespace cdrheo::app

@@ -1,0 +1,64 @@
+#include "app/point_cache.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "io/h5file.hpp"
+
+namespace cdrheo::app {
+
+std::uint64_t key_hash(const std::string& key) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : key) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+std::string cache_file(const std::string& cache_dir, const std::string& key) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%016llx.h5", static_cast<unsigned long long>(key_hash(key)));
+  return (std::filesystem::path(cache_dir) / name).string();
+}
+
+std::mutex& h5_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+bool cache_key_matches(const std::string& path, const std::string& key) {
+  if (!std::filesystem::exists(path)) return false;
+  try {
+    io::H5Reader h5(path);
+    return h5.has_attr("/", "cache_key") && h5.attr_string("/", "cache_key") == key;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "warning: ignoring unreadable cache file: %s\n", e.what());
+    return false;
+  }
+}
+
+bool load_or_compute(const std::string& path, const std::string& key, const std::function<void()>& load,
+                          const std::function<void()>& compute, const std::function<void()>& save) {
+  {
+    std::lock_guard<std::mutex> lock(h5_mutex());
+    if (cache_key_matches(path, key)) {
+      try {
+        load();
+        return true;
+      } catch (const Error& e) {  // the key matched but the contents did not read: redo the point
+        std::fprintf(stderr, "warning: ignoring unreadable cache file: %s\n", e.what());
+      }
+    }
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  }
+  compute();
+  std::lock_guard<std::mutex> lock(h5_mutex());
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  save();
+  return false;
+}
+
+}  // namespace cdrheo::app
