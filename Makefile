@@ -5,7 +5,7 @@ PRESET ?= quick
 JOBS   ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build test test-unit figures golden bench stress clean
+.PHONY: all deps build test test-unit figures golden bench stress incline-height clean
 
 all: build
 
@@ -39,6 +39,10 @@ bench: build
 # Numerical-stability table (bench/results/stress.txt); a fast subset runs in `make test`.
 stress: build
 	bench/stress.sh $(BUILD)
+
+# Incline bulk at H = 25 and 50 <D> (12 deg, mu = 0): bench/results/incline_height.txt.
+incline-height: build
+	$(BUILD)/incline_height --theta 12 --mu 0 --heights 25,50 --threads $(JOBS) --table bench/results/incline_height.txt
 
 clean:
 	rm -rf $(BUILD) out

@@ -62,10 +62,10 @@ int main(int argc, char** argv) {
       pts.push_back(p);
     }
     if (pts.size() < 2) throw Error("--heights: give at least two heights");
+    std::ofstream out(table);  // opened before the runs: an unwritable path fails at once
+    if (!out) throw Error("cannot write the table '" + table + "'");
     const app::InclineSweepOutcome o = app::run_incline_points(pts, s, "height");
 
-    std::ofstream out(table);
-    if (!out) throw Error("cannot write '" + table + "'");
     out << "# incline height independence: theta = " << theta << " deg, mu = " << mu << ", Lx = " << s.base.pile.Lx_D
         << " <D>, dt = " << s.base.incline.dt << ", t_avg = " << s.base.t_avg << ", bulk margin "
         << s.base.bulk_margin_D << " <D> from base and surface, seed " << s.base.seed << "\n";
