@@ -8,12 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/cli.hpp"
 #include "app/incline_sweep.hpp"
+#include "app/number_list.hpp"
 #include "core/error.hpp"
 
 using namespace cdrheo;
@@ -43,17 +43,7 @@ int main(int argc, char** argv) {
     s.quiet = common.quiet;
 
     std::vector<app::InclinePoint> pts;
-    std::stringstream ss(heights);
-    for (std::string item; std::getline(ss, item, ',');) {
-      std::size_t used = 0;
-      double h = 0;
-      try {
-        h = std::stod(item, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != item.size() || !(h > 0) || !std::isfinite(h))
-        throw Error("--heights: '" + item + "' is not a positive height (give a list like 25,50)");
+    for (double h : app::parse_number_list(heights, "--heights", 0, 1e6, "a pile height in <D>")) {
       app::InclinePoint p = s.base;
       p.pile.H_D = h;
       p.incline.theta_deg = theta;

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
-#include <sstream>
 
 #include "app/incline_options.hpp"
+#include "app/number_list.hpp"
 #include "app/parallel_points.hpp"
 #include "app/point_cache.hpp"
 #include "core/error.hpp"
@@ -96,29 +96,6 @@ void save_result(const std::string& path, const InclineResult& r) {
   h5.attr("/", "code_version", io::code_version());
   write_incline_point(h5, "/", r);
   h5.commit();
-}
-
-// "8, 12,16" -> {8, 12, 16}; every entry a finite angle in (0, 90).
-std::vector<double> parse_angles(const std::string& text, const char* option) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double v = kNaN;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && item[used] == ' ') ++used;
-    if (used == 0 || used != item.size() || !std::isfinite(v) || !(v > 0 && v < 90))
-      throw Error(std::string(option) + ": '" + item + "' is not an angle in (0, 90) degrees (give a list like 8,12,16)");
-    out.push_back(v);
-  }
-  if (out.empty() || text.back() == ',')
-    throw Error(std::string(option) + ": '" + text + "' is not a list of angles (give a list like 8,12,16)");
-  return out;
 }
 
 std::string join_angles(const std::vector<double>& v) {
@@ -211,8 +188,8 @@ void finish_incline_sweep_options(const CommonOptions& common, InclineSweepSetti
   s.base.seed = common.seed;
   s.threads = resolve_threads(common.threads);
   s.quiet = common.quiet;
-  s.theta_frictionless = parse_angles(s.thetas_mu0_text, "--thetas-mu0");
-  s.theta_frictional = parse_angles(s.thetas_mu_text, "--thetas-mu");
+  s.theta_frictionless = parse_number_list(s.thetas_mu0_text, "--thetas-mu0", 0, 90, "an angle in (0, 90) degrees");
+  s.theta_frictional = parse_number_list(s.thetas_mu_text, "--thetas-mu", 0, 90, "an angle in (0, 90) degrees");
   for (bool f : {false, true})
     for (const auto& p : angle_sweep(s, f)) check_incline_point(p);
 }

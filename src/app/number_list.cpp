@@ -1,0 +1,32 @@
+#include "app/number_list.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace cdrheo::app {
+
+std::vector<double> parse_number_list(const std::string& text, const std::string& option, double lo, double hi,
+                                      const std::string& what) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && item[used] == ' ') ++used;
+    if (used == 0 || used != item.size() || !std::isfinite(v) || !(v > lo && v < hi))
+      throw Error(option + ": '" + item + "' is not " + what + " (give a list like 8,12,16)");
+    out.push_back(v);
+  }
+  if (out.empty() || text.back() == ',')
+    throw Error(option + ": '" + text + "' is not a list of " + what + "s (give a list like 8,12,16)");
+  return out;
+}
+
+}  // namespace cdrheo::app
