@@ -12,6 +12,21 @@ foreach(ref ${CDRHEO_GOLDEN_FILES})
     set_tests_properties(golden_${name} PROPERTIES LABELS golden TIMEOUT 600)
   endif()
 endforeach()
+# Figures 9 and 10 reuse cached sweep points (build/tests/out/cache): the
+# mu = 0 shear sweep of figure 6 and figure 9's mu = 0 incline sweep. Run
+# after those (ordering only), so ctest -j does not compute a point twice.
+if(TEST golden_fig09_matchincdensity AND TEST golden_fig06_scaledlevspacking)
+  set_tests_properties(golden_fig09_matchincdensity PROPERTIES DEPENDS golden_fig06_scaledlevspacking)
+endif()
+if(TEST golden_fig10_lemoney AND TEST golden_fig09_matchincdensity)
+  set_tests_properties(golden_fig10_lemoney PROPERTIES DEPENDS "golden_fig09_matchincdensity;golden_fig13_alphavspacking")
+endif()
+# Each computes several incline runs (about 2 min on two idle cores): room for a loaded machine.
+foreach(name fig09_matchincdensity fig10_lemoney)
+  if(TEST golden_${name})
+    set_tests_properties(golden_${name} PROPERTIES TIMEOUT 1500)
+  endif()
+endforeach()
 
 # ---- Command-line tests (label cli) -----------------------------------------
 # cli_bad_input runs every case of tests/cli/bad_input.table (command line ->

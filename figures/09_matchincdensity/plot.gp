@@ -16,9 +16,9 @@ st(c) = (column(5) > 0.5 ? column(c) : NaN)
 do for [fmt in 'png pdf'] {
   if (fmt eq 'png') { set terminal pngcairo size 900,1200 font 'Sans,12' } else { set terminal pdfcairo size 6in,8in font 'Sans,10' }
   set output outstem.'.'.fmt
-  set multiplot layout 3,1 title 'μ = 0: simple shear (circles) and incline bulk (squares)'
+  set multiplot layout 3,1 title "μ = 0: simple shear (circles) and incline bulk (squares)\nz = (incline − shear) / combined error at the incline ν; * = shear curve extrapolated"
   set xrange [0.58:0.86]
-  set key top left Left reverse font ',10'
+  set key top right font ',10'
   set xlabel ''
   set ylabel 'σ/p'
   plot fs using 1:(ok(11)):12 with yerrorbars pt 6 ps 1.3 lc rgb '#1f4e9c' title 'simple shear', \
