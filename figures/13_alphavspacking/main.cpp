@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/alpha_fit.hpp"
 #include "app/sweep_figure.hpp"
 #include "app/sweep_output.hpp"
 #include "io/table.hpp"
@@ -13,20 +14,11 @@ using namespace cdrheo;
 
 int main(int argc, char** argv) {
   return app::run_main("fig13_alphavspacking", argc, argv, [](app::Cli& cli) {
-    // The paper's simple-shear data stop near nu = 0.8; our sweep goes to
-    // 0.83, where alpha grows faster than the exponential (chi2 says so).
-    static double fit_max_nu = 0.805;
+    static double fit_max_nu = app::kAlphaFitMaxNu;
     cli.add_range("--fit-max-nu", fit_max_nu, 0.0, 0.9, "largest packing fraction in the exponential fit",
                   "dimensionless", true, true);
     auto fit = [](app::FigureOutput& out, io::H5Writer& h5, const app::SweepOutcome& mu0, const app::SweepOutcome*) {
-      std::vector<double> nu, a, e;
-      for (std::size_t k : app::trusted_points(mu0)) {
-        if (mu0.results[k].point.nu > fit_max_nu) continue;
-        nu.push_back(mu0.results[k].point.nu);
-        a.push_back(mu0.results[k].steady.at("alpha").mean);
-        e.push_back(mu0.results[k].steady.at("alpha").error);
-      }
-      const theory::ExponentialFit f = theory::fit_exponential(nu, a, e);
+      const theory::ExponentialFit f = app::fit_alpha_vs_nu(mu0, fit_max_nu);
       h5.attr("/fit_mu0", "model", std::string("alpha = a exp(b nu), weighted least squares on ln alpha"));
       h5.attr("/fit_mu0", "a", f.a);
       h5.attr("/fit_mu0", "a_err", f.a_err);

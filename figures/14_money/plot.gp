@@ -1,0 +1,59 @@
+# Figure 14: sigma/p versus gd/sqrt(T). Simple-shear circles (open mu = 0,
+# filled mu = 0.4) with the STZ fit to them (lines); second plot: the T/p
+# energy-balance closure, predicted versus measured.
+# shear_<mu>.dat: 1 nu, 2/3 sigma/p, 4/5 gd/sqrt(T), 9/10 T/p (row by row),
+# 11/12 T/p from the energy balance (ratio-of-means inputs, fitted alpha(nu)),
+# 13/14 T/p from the full theory (STZ f), 16/17 <T>/<p>.
+# fit_<mu>.dat: 2-7 A kappa zeta with errors, 8 chi2, 9 dof, 12/13 theta* [deg],
+# 17/18 balance vs <T>/<p>, 19/20 theory vs <T>/<p>, 26/27 theory vs row-by-row
+# T/p (geometric-mean ratio, RMS pull). curve_<mu>.dat: 1 sigma/p, 2 gd/sqrt(T).
+# Called by the driver: gnuplot -e "datadir='...'; outstem='...'" plot.gp
+s0 = datadir.'/shear_mu0.dat'; s4 = datadir.'/shear_mu0.4.dat'
+c0 = datadir.'/curve_mu0.dat'; c4 = datadir.'/curve_mu0.4.dat'
+array P0[27]; array P4[27]
+do for [i=1:27] {
+  stats datadir.'/fit_mu0.dat' using i nooutput name 'T'
+  P0[i] = T_mean
+  stats datadir.'/fit_mu0.4.dat' using i nooutput name 'T'
+  P4[i] = T_mean
+}
+fmtfit = 'A = %.3g(%.2g), κ = %.3g(%.2g), ζ = %.3g(%.2g), χ²/dof = %.1f/%d, θ* = %.1f(%.1f)°'
+L0 = sprintf(fmtfit, P0[2], P0[3], P0[4], P0[5], P0[6], P0[7], P0[8], P0[9], P0[12], P0[13])
+L4 = sprintf(fmtfit, P4[2], P4[3], P4[4], P4[5], P4[6], P4[7], P4[8], P4[9], P4[12], P4[13])
+blue = '#1f4e9c'; red = '#b2182b'
+do for [fmt in 'png pdf'] {
+  if (fmt eq 'png') { set terminal pngcairo size 1000,700 font 'Sans,12' } else { set terminal pdfcairo size 6.5in,4.6in font 'Sans,10' }
+  set output outstem.'.'.fmt
+  set title 'σ/p versus γ̇/√T: simple shear with the STZ fit (shear points only)'
+  set xlabel 'γ̇/√T'
+  set ylabel 'σ/p'
+  set key bottom right spacing 1.2 font ',10'
+  set xrange [0:*]
+  set yrange [0:*]
+  plot s0 using 4:2:5:3 with xyerrorbars pt 6 ps 1.4 lc rgb blue title 'shear, μ = 0', \
+       c0 using 2:1 with lines lw 2 lc rgb blue title 'STZ fit μ = 0: '.L0, \
+       s4 using 4:2:5:3 with xyerrorbars pt 7 ps 1.4 lc rgb red title 'shear, μ = 0.4', \
+       c4 using 2:1 with lines lw 2 lc rgb red title 'STZ fit μ = 0.4: '.L4
+  unset xrange; unset yrange
+
+  set output outstem.'_closure.'.fmt
+  set title 'Steady energy balance: T/p = ⟨R⟩ (σ/p)(γ̇/√T)/α(ν), α(ν) = a e^{bν} fitted as in figure 13'
+  set xlabel 'measured T/p'
+  set ylabel 'predicted T/p'
+  set logscale xy
+  set key top left spacing 1.2 font ',10'
+  plot s0 using 16:11:17:12 with xyerrorbars pt 6 ps 1.3 lc rgb blue \
+         title sprintf('μ = 0, balance alone vs ⟨T⟩/⟨p⟩: ratio %.3f, RMS pull %.2g', P0[17], P0[18]), \
+       s0 using 16:13:17:14 with xyerrorbars pt 4 ps 1.3 lc rgb blue \
+         title sprintf('μ = 0, with STZ f(σ/p) vs ⟨T⟩/⟨p⟩: ratio %.3f, RMS pull %.2g', P0[19], P0[20]), \
+       s0 using 9:13:10:14 with xyerrorbars pt 4 ps 1.0 lc rgb '#9999bb' \
+         title sprintf('μ = 0, with STZ f(σ/p) vs row-by-row T/p: ratio %.3f', P0[26]), \
+       s4 using 16:11:17:12 with xyerrorbars pt 7 ps 1.3 lc rgb red \
+         title sprintf('μ = 0.4, balance alone vs ⟨T⟩/⟨p⟩: ratio %.3f, RMS pull %.2g', P4[17], P4[18]), \
+       s4 using 16:13:17:14 with xyerrorbars pt 5 ps 1.3 lc rgb red \
+         title sprintf('μ = 0.4, with STZ f(σ/p) vs ⟨T⟩/⟨p⟩: ratio %.3f, RMS pull %.2g', P4[19], P4[20]), \
+       s4 using 9:13:10:14 with xyerrorbars pt 5 ps 1.0 lc rgb '#cc9999' \
+         title sprintf('μ = 0.4, with STZ f(σ/p) vs row-by-row T/p: ratio %.3f', P4[26]), \
+       x with lines dt 2 lc rgb '#555555' title 'predicted = measured'
+  unset logscale
+}

@@ -1,0 +1,17 @@
+#pragma once
+// alpha(nu) of one density sweep fitted as a exp(b nu) (figure 13), shared by
+// figure 13 (which draws it) and figure 14 (whose energy-balance closure uses it).
+#include "app/shear_sweep.hpp"
+#include "theory/exponential_fit.hpp"
+
+namespace cdrheo::app {
+
+// The paper's simple-shear data stop near nu = 0.8; our mu = 0 sweep goes to
+// 0.83, where alpha grows faster than the exponential (chi2 says so).
+inline constexpr double kAlphaFitMaxNu = 0.805;
+
+// Weighted fit over the trusted points with nu <= max_nu (steady alpha and its
+// block-averaging error). cdrheo::Error if fewer than 3 points qualify.
+theory::ExponentialFit fit_alpha_vs_nu(const SweepOutcome& sweep, double max_nu);
+
+}  // namespace cdrheo::app
