@@ -1,11 +1,15 @@
 // Figure 14 (money): sigma/p versus gd/sqrt(T) with the steady STZ relation
 // gd/sqrt(T) = A [sinh(kappa s) - cosh(kappa s)/(zeta s)], s = sigma/p,
 // fitted to the simple-shear points only, separately for mu = 0 and 0.4
-// (src/theory/stz.hpp). Also the energy-balance closure: T/p predicted from
-// alpha(nu) of figure 13 against the measured T/p (second plot).
+// (src/theory/stz.hpp); the incline points (bulk of steady flows) drawn as
+// predictions, with their distance from the curve in error bars and the
+// predicted repose angle against the incline's steady range. Also the
+// energy-balance closure: T/p predicted with alpha(nu) of figure 13 (second plot).
+#include <chrono>
 #include <cstdio>
 
 #include "app/alpha_fit.hpp"
+#include "app/cross_geometry.hpp"
 #include "app/stz_analysis.hpp"
 #include "app/sweep_figure.hpp"
 
@@ -13,22 +17,43 @@ using namespace cdrheo;
 
 int main(int argc, char** argv) {
   return app::run_main("fig14_money", argc, argv, [](app::Cli& cli) {
-    static double alpha_max_nu = app::kAlphaFitMaxNu;
+    auto& common = cli.common();
+    app::CrossGeometrySettings s;
+    s.frictional = true;
+    app::add_cross_geometry_options(cli, s);
+    double alpha_max_nu = app::kAlphaFitMaxNu;
     cli.add_range("--alpha-fit-max-nu", alpha_max_nu, 0.0, 0.9,
                   "largest packing fraction in the alpha(nu) fit of the T/p closure", "dimensionless", true, true);
-    auto analyse = [](app::FigureOutput& out, io::H5Writer& h5, const app::SweepOutcome& mu0,
-                      const app::SweepOutcome* muf) {
-      const std::pair<const app::SweepOutcome*, const char*> sweeps[] = {{&mu0, "mu0"}, {muf, "mu0.4"}};
-      for (const auto& [sweep, tag] : sweeps) {
-        const double mu = sweep->results.empty() ? 0.0 : sweep->results.front().point.shear.mu;
-        const app::StzShearAnalysis a = app::analyse_stz_sweep(*sweep, mu, alpha_max_nu);
-        app::write_stz_h5(h5, std::string("/stz_") + tag, a);
-        app::write_stz_tables(out, tag, a);
-        app::golden_stz(out, tag, a);
-        std::fprintf(stderr, "%s\n", app::summarize_stz(a).c_str());
-      }
-    };
-    return app::run_sweep_figure(
-        cli, {"fig14_money", CDRHEO_FIGURE_DIR, true, {"sigma_over_p", "gd_over_sqrtT", "T_over_p"}, analyse});
+    cli.parse();
+    app::finish_cross_geometry_options(common, s);
+    s.shear.mu_frictional = s.incline.mu_frictional;  // one frictional mu for both geometries
+    char tag_f[32];
+    std::snprintf(tag_f, sizeof tag_f, "mu%g", s.incline.mu_frictional);  // as write_cross_geometry names it
+    const auto t0 = std::chrono::steady_clock::now();
+    app::FigureOutput out(cli, "fig14_money", app::describe_inputs(s), CDRHEO_FIGURE_DIR);
+
+    const app::CrossGeometryRuns r = app::run_cross_geometry(s);
+    io::H5Writer h5(out.file("fig14_money.h5"));
+    io::write_provenance(h5, out.provenance());
+    app::write_cross_geometry(out, h5, s, r);
+    const struct {
+      const app::SweepOutcome& shear;
+      const app::InclineSweepOutcome& incline;
+      double mu;
+      const char* tag;
+    } sets[] = {{r.shear_mu0, r.incline_mu0, 0.0, "mu0"}, {r.shear_muf, r.incline_muf, s.shear.mu_frictional, tag_f}};
+    for (const auto& set : sets) {
+      const app::StzShearAnalysis a = app::analyse_stz_sweep(set.shear, set.mu, alpha_max_nu);
+      app::write_stz_h5(h5, std::string("/stz_") + set.tag, a);
+      app::write_stz_tables(out, set.tag, a);
+      const app::StzInclinePrediction pred = app::predict_incline(a, set.incline);
+      app::write_incline_prediction(out, h5, std::string("/stz_incline_") + set.tag, set.tag, pred);
+      app::golden_sweep_points(out, set.shear, {"sigma_over_p", "gd_over_sqrtT", "T_over_p"}, set.tag);
+      app::golden_incline_sweep(out, set.incline, set.tag, {"sigma_over_p", "gd_over_sqrtT"});
+      app::golden_stz(out, set.tag, a);
+      std::fprintf(stderr, "%s\n%s\n", app::summarize_stz(a).c_str(), app::summarize_incline_prediction(pred).c_str());
+    }
+    h5.commit();
+    return out.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   });
 }

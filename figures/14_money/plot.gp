@@ -1,22 +1,38 @@
 # Figure 14: sigma/p versus gd/sqrt(T). Simple-shear circles (open mu = 0,
-# filled mu = 0.4) with the STZ fit to them (lines); second plot: the T/p
-# energy-balance closure, predicted versus measured.
-# shear_<mu>.dat: 1 nu, 2/3 sigma/p, 4/5 gd/sqrt(T), 9/10 T/p (row by row),
+# filled mu = 0.4) with the STZ fit to them (lines), incline squares (bulk of
+# steady flows: predictions, not fitted); second plot: the T/p energy-balance
+# closure, predicted versus measured.
+# stz_incline_<mu>.dat: 1 theta, 4/5 sigma/p, 6/7 gd/sqrt(T), 8 residual.
+# incline_summary_<mu>.dat: 3 RMS residual, 4 lowest steady angle, 5 highest
+# stopped angle below it, 6/7 predicted repose angle.
+# stz_shear_<mu>.dat: 1 nu, 2/3 sigma/p, 4/5 gd/sqrt(T), 9/10 T/p (row by row),
 # 11/12 T/p from the energy balance (ratio-of-means inputs, fitted alpha(nu)),
 # 13/14 T/p from the full theory (STZ f), 16/17 <T>/<p>.
 # fit_<mu>.dat: 2-7 A kappa zeta with errors, 8 chi2, 9 dof, 12/13 theta* [deg],
 # 17/18 balance vs <T>/<p>, 19/20 theory vs <T>/<p>, 26/27 theory vs row-by-row
 # T/p (geometric-mean ratio, RMS pull). curve_<mu>.dat: 1 sigma/p, 2 gd/sqrt(T).
 # Called by the driver: gnuplot -e "datadir='...'; outstem='...'" plot.gp
-s0 = datadir.'/shear_mu0.dat'; s4 = datadir.'/shear_mu0.4.dat'
-c0 = datadir.'/curve_mu0.dat'; c4 = datadir.'/curve_mu0.4.dat'
-array P0[27]; array P4[27]
+# The frictional tag (mu0.4 unless --mu-frictional changed it).
+ft = system("ls '".datadir."' | sed -n 's/^fit_\\(mu.*\\)[.]dat$/\\1/p' | grep -v '^mu0$' | head -1")
+s0 = datadir.'/stz_shear_mu0.dat'; s4 = datadir.'/stz_shear_'.ft.'.dat'
+c0 = datadir.'/curve_mu0.dat'; c4 = datadir.'/curve_'.ft.'.dat'
+i0 = datadir.'/stz_incline_mu0.dat'; i4 = datadir.'/stz_incline_'.ft.'.dat'
+array P0[27]; array P4[27]; array Q0[7]; array Q4[7]
 do for [i=1:27] {
   stats datadir.'/fit_mu0.dat' using i nooutput name 'T'
   P0[i] = T_mean
-  stats datadir.'/fit_mu0.4.dat' using i nooutput name 'T'
+  stats datadir.'/fit_'.ft.'.dat' using i nooutput name 'T'
   P4[i] = T_mean
 }
+do for [i=1:7] {
+  stats datadir.'/incline_summary_mu0.dat' using i nooutput name 'T'
+  Q0[i] = T_mean
+  stats datadir.'/incline_summary_'.ft.'.dat' using i nooutput name 'T'
+  Q4[i] = T_mean
+}
+fmtinc = 'incline, %s (predictions): RMS residual %.2g error bars; θ* %.1f° vs flow from %g° (stopped at %g°)'
+I0 = sprintf(fmtinc, 'μ = 0', Q0[3], Q0[6], Q0[4], Q0[5])
+I4 = sprintf(fmtinc, 'μ = '.ft[3:], Q4[3], Q4[6], Q4[4], Q4[5])
 fmtfit = 'A = %.3g(%.2g), κ = %.3g(%.2g), ζ = %.3g(%.2g), χ²/dof = %.1f/%d, θ* = %.1f(%.1f)°'
 L0 = sprintf(fmtfit, P0[2], P0[3], P0[4], P0[5], P0[6], P0[7], P0[8], P0[9], P0[12], P0[13])
 L4 = sprintf(fmtfit, P4[2], P4[3], P4[4], P4[5], P4[6], P4[7], P4[8], P4[9], P4[12], P4[13])
@@ -24,7 +40,7 @@ blue = '#1f4e9c'; red = '#b2182b'
 do for [fmt in 'png pdf'] {
   if (fmt eq 'png') { set terminal pngcairo size 1000,700 font 'Sans,12' } else { set terminal pdfcairo size 6.5in,4.6in font 'Sans,10' }
   set output outstem.'.'.fmt
-  set title 'σ/p versus γ̇/√T: simple shear with the STZ fit (shear points only)'
+  set title 'σ/p versus γ̇/√T: STZ fit to simple shear (circles), incline flows predicted (squares)'
   set xlabel 'γ̇/√T'
   set ylabel 'σ/p'
   set key bottom right spacing 1.2 font ',10'
@@ -32,8 +48,10 @@ do for [fmt in 'png pdf'] {
   set yrange [0:*]
   plot s0 using 4:2:5:3 with xyerrorbars pt 6 ps 1.4 lc rgb blue title 'shear, μ = 0', \
        c0 using 2:1 with lines lw 2 lc rgb blue title 'STZ fit μ = 0: '.L0, \
-       s4 using 4:2:5:3 with xyerrorbars pt 7 ps 1.4 lc rgb red title 'shear, μ = 0.4', \
-       c4 using 2:1 with lines lw 2 lc rgb red title 'STZ fit μ = 0.4: '.L4
+       i0 using 6:4:7:5 with xyerrorbars pt 4 ps 1.5 lc rgb blue title I0, \
+       s4 using 4:2:5:3 with xyerrorbars pt 7 ps 1.4 lc rgb red title 'shear, μ = '.ft[3:], \
+       c4 using 2:1 with lines lw 2 lc rgb red title 'STZ fit μ = '.ft[3:].': '.L4, \
+       i4 using 6:4:7:5 with xyerrorbars pt 5 ps 1.5 lc rgb red title I4
   unset xrange; unset yrange
 
   set output outstem.'_closure.'.fmt

@@ -222,7 +222,7 @@ void write_stz_tables(const FigureOutput& out, const std::string& tag, const Stz
                    {a.theory_vs_rows.mean_ratio},
                    {a.theory_vs_rows.rms_pull}},
                   out.header_lines());
-  io::write_table(out.file("shear_" + tag + ".dat"),
+  io::write_table(out.file("stz_shear_" + tag + ".dat"),
                   {"nu", "sigma_over_p", "sigma_over_p_err", "gd_over_sqrtT", "gd_over_sqrtT_err", "sigma_eff",
                    "residual", "sigma_over_p_on_curve", "T_over_p", "T_over_p_err", "T_over_p_balance",
                    "T_over_p_balance_err", "T_over_p_theory", "T_over_p_theory_err", "T_over_p_alpha_measured",
@@ -272,6 +272,74 @@ std::string summarize_stz(const StzShearAnalysis& a) {
                 f.dof, f.s_star, f.s_star_err, f.theta_star * kDegree, f.theta_star_err * kDegree,
                 a.balance_vs_means.mean_ratio, a.balance_vs_means.rms_pull, a.theory_vs_means.mean_ratio,
                 a.theory_vs_means.rms_pull, a.theory_vs_rows.mean_ratio, a.theory_vs_rows.rms_pull);
+  return buf;
+}
+
+StzInclinePrediction predict_incline(const StzShearAnalysis& shear, const InclineSweepOutcome& incline) {
+  StzInclinePrediction p;
+  p.mu = shear.mu;
+  const theory::StzParams& q = shear.fit.p;
+  double sum2 = 0;
+  for (std::size_t k : incline.steady_points()) {
+    const InclineSweepPoint& pt = incline.points[k];
+    const auto& s = pt.bulk.at("sigma_over_p");
+    const auto& y = pt.bulk.at("gd_over_sqrtT");
+    const auto& nu = pt.bulk.at("nu");
+    p.theta_deg.push_back(pt.theta_deg);
+    p.nu.push_back(nu.mean), p.nu_err.push_back(nu.error);
+    p.s.push_back(s.mean), p.s_err.push_back(s.error);
+    p.y.push_back(y.mean), p.y_err.push_back(y.error);
+    p.residual.push_back(theory::stz_residual(q, s.mean, s.error, y.mean, y.error));
+    p.s_on_curve.push_back(y.mean >= 0 ? theory::stz_stress_ratio(q, y.mean) : std::nan(""));
+    sum2 += p.residual.back() * p.residual.back();
+  }
+  p.rms_residual = p.residual.empty() ? std::nan("") : std::sqrt(sum2 / static_cast<double>(p.residual.size()));
+  p.lowest_steady_deg = incline.lowest_steady_deg();
+  p.highest_stopped_below_deg = std::nan("");
+  for (const auto& pt : incline.points)
+    if (pt.failed.empty() && pt.status == FlowStatus::stopped && pt.theta_deg < p.lowest_steady_deg &&
+        !(pt.theta_deg <= p.highest_stopped_below_deg))
+      p.highest_stopped_below_deg = pt.theta_deg;
+  p.predicted_repose_deg = shear.fit.theta_star * kDegree;
+  p.predicted_repose_err_deg = shear.fit.theta_star_err * kDegree;
+  return p;
+}
+
+void write_incline_prediction(const FigureOutput& out, io::H5Writer& h5, const std::string& group,
+                              const std::string& tag, const StzInclinePrediction& p) {
+  h5.attr(group, "what", "incline bulk points as predictions of the shear STZ fit (not fitted)");
+  h5.attr(group, "rms_residual", p.rms_residual);
+  h5.attr(group, "steady_points", static_cast<int>(p.theta_deg.size()));
+  h5.attr(group, "lowest_steady_deg", p.lowest_steady_deg);
+  h5.attr(group, "highest_stopped_below_deg", p.highest_stopped_below_deg);
+  h5.attr(group, "predicted_repose_deg", p.predicted_repose_deg);
+  h5.attr(group, "predicted_repose_deg_err", p.predicted_repose_err_deg);
+  const std::vector<std::string> names = {"theta_deg", "nu", "nu_err", "sigma_over_p", "sigma_over_p_err",
+                                          "gd_over_sqrtT", "gd_over_sqrtT_err", "residual", "sigma_over_p_on_curve"};
+  const std::vector<std::vector<double>> cols = {p.theta_deg, p.nu, p.nu_err, p.s, p.s_err,
+                                                 p.y, p.y_err, p.residual, p.s_on_curve};
+  for (std::size_t k = 0; k < names.size(); ++k) h5.dataset(group + "/" + names[k], cols[k]);
+  io::write_table(out.file("stz_incline_" + tag + ".dat"), names, cols, out.header_lines());
+  io::write_table(out.file("incline_summary_" + tag + ".dat"),
+                  {"mu", "steady_points", "rms_residual", "lowest_steady_deg", "highest_stopped_below_deg",
+                   "predicted_repose_deg", "predicted_repose_deg_err"},
+                  {{p.mu},
+                   {static_cast<double>(p.theta_deg.size())},
+                   {p.rms_residual},
+                   {p.lowest_steady_deg},
+                   {p.highest_stopped_below_deg},
+                   {p.predicted_repose_deg},
+                   {p.predicted_repose_err_deg}},
+                  out.header_lines());
+}
+
+std::string summarize_incline_prediction(const StzInclinePrediction& p) {
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "mu=%g incline: %zu steady points, RMS residual from the shear fit %.3g error bars; repose angle "
+                "predicted %.3g(%.2g) deg, measured: stopped at %.3g deg, lowest steady %.3g deg",
+                p.mu, p.theta_deg.size(), p.rms_residual, p.predicted_repose_deg, p.predicted_repose_err_deg,
+                p.highest_stopped_below_deg, p.lowest_steady_deg);
   return buf;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/figure_output.hpp"
+#include "app/incline_sweep.hpp"
 #include "app/shear_sweep.hpp"
 #include "io/h5file.hpp"
 #include "theory/exponential_fit.hpp"
@@ -49,6 +50,30 @@ struct StzShearAnalysis {
   Comparison balance_vs_means, theory_vs_means, theory_vs_rows;
 };
 
+// The incline points as predictions of the shear fit (not fitted): steady
+// points' bulk sigma/p and gd/sqrt(T) against the fitted curve, and the
+// predicted repose angle against the angles where the incline flows.
+struct StzInclinePrediction {
+  double mu = 0;
+  // Steady points, in angle order.
+  std::vector<double> theta_deg, nu, nu_err, s, s_err, y, y_err;
+  std::vector<double> residual;    // (y - f(s)) / sqrt(y_err^2 + (f'(s) s_err)^2), as in the fit
+  std::vector<double> s_on_curve;  // fitted sigma/p at the point's gd/sqrt(T)
+  double rms_residual = 0;         // NaN without steady points
+  double lowest_steady_deg = 0;    // NaN without steady points
+  double highest_stopped_below_deg = 0;  // largest angle below it where the layer stopped (NaN if none)
+  double predicted_repose_deg = 0, predicted_repose_err_deg = 0;
+};
+
+StzInclinePrediction predict_incline(const StzShearAnalysis& shear, const InclineSweepOutcome& incline);
+
+// HDF5 under `group` (attributes and per-point datasets) and the tables
+// stz_incline_<tag>.dat (per steady point) and incline_summary_<tag>.dat (one row).
+void write_incline_prediction(const FigureOutput& out, io::H5Writer& h5, const std::string& group,
+                              const std::string& tag, const StzInclinePrediction& p);
+
+std::string summarize_incline_prediction(const StzInclinePrediction& p);
+
 // cdrheo::Error if the fits fail (too few trusted points, no convergence).
 StzShearAnalysis analyse_stz_sweep(const SweepOutcome& sweep, double mu, double alpha_max_nu);
 
@@ -56,7 +81,7 @@ StzShearAnalysis analyse_stz_sweep(const SweepOutcome& sweep, double mu, double 
 // dof, s*, theta*), /alpha_fit attributes, per-point datasets.
 void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnalysis& a);
 
-// Tables fit_<tag>.dat (one row), shear_<tag>.dat (per point) and
+// Tables fit_<tag>.dat (one row), stz_shear_<tag>.dat (per point) and
 // curve_<tag>.dat (the fitted branch from s* to beyond the data).
 void write_stz_tables(const FigureOutput& out, const std::string& tag, const StzShearAnalysis& a);
 

@@ -8,19 +8,15 @@
 
 namespace cdrheo::app {
 
-namespace {
-
-void golden_points(FigureOutput& out, const SweepOutcome& o, const std::vector<std::string>& quantities,
-                   const char* tag) {
+void golden_sweep_points(FigureOutput& out, const SweepOutcome& o, const std::vector<std::string>& quantities,
+                         const std::string& tag) {
   for (std::size_t k : trusted_points(o))
     for (const auto& q : quantities) {
       char key[96];
-      std::snprintf(key, sizeof key, "%s_%s_nu%.3f", q.c_str(), tag, o.results[k].point.nu);
+      std::snprintf(key, sizeof key, "%s_%s_nu%.3f", q.c_str(), tag.c_str(), o.results[k].point.nu);
       out.golden_steady(key, o.results[k].steady.at(q));
     }
 }
-
-}  // namespace
 
 int run_sweep_figure(Cli& cli, const SweepFigure& fig) {
   auto& common = cli.common();
@@ -59,11 +55,11 @@ int run_sweep_figure(Cli& cli, const SweepFigure& fig) {
   io::write_provenance(h5, out.provenance());
   write_sweep_h5(h5, "/mu0", mu0);
   write_sweep_table(out.file("sweep_mu0.dat"), mu0, out.header_lines());
-  golden_points(out, mu0, fig.quantities, "mu0");
+  golden_sweep_points(out, mu0, fig.quantities, "mu0");
   if (fig.frictional) {
     write_sweep_h5(h5, "/mu0.4", muf);
     write_sweep_table(out.file("sweep_mu0.4.dat"), muf, out.header_lines());
-    golden_points(out, muf, fig.quantities, "mu0.4");
+    golden_sweep_points(out, muf, fig.quantities, "mu0.4");
   }
   if (fig.extra) fig.extra(out, h5, mu0, fig.frictional ? &muf : nullptr);
   h5.commit();
