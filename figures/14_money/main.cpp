@@ -12,6 +12,7 @@
 #include "app/cross_geometry.hpp"
 #include "app/stz_analysis.hpp"
 #include "app/sweep_figure.hpp"
+#include "core/error.hpp"
 
 using namespace cdrheo;
 
@@ -29,6 +30,14 @@ int main(int argc, char** argv) {
     s.shear.mu_frictional = s.incline.mu_frictional;  // one frictional mu for both geometries
     char tag_f[32];
     std::snprintf(tag_f, sizeof tag_f, "mu%g", s.incline.mu_frictional);  // as write_cross_geometry names it
+    // Fail before the runs if the alpha(nu) fit cannot have its 3 points.
+    for (const auto* nus : {&s.shear.nu_frictionless, &s.shear.nu_frictional}) {
+      int n = 0;
+      for (double nu : *nus) n += nu <= alpha_max_nu;
+      if (n < 3)
+        throw Error("--alpha-fit-max-nu " + std::to_string(alpha_max_nu) +
+                    " leaves fewer than 3 packing fractions of a shear sweep for the alpha(nu) fit");
+    }
     const auto t0 = std::chrono::steady_clock::now();
     app::FigureOutput out(cli, "fig14_money", app::describe_inputs(s), CDRHEO_FIGURE_DIR);
 

@@ -31,8 +31,8 @@ struct StzShearAnalysis {
   // Two averaging conventions: the project's invariants (s, y, Tp above) are
   // means of row-by-row ratios; the energy balance relates means, so the
   // ratios of means <sigma>/<p>, gd/sqrt(<T>), <T>/<p> are also used. With p
-  // fluctuating strongly from row to row (N = 400) the two differ by up to
-  // 25% for T/p (Jensen: mean(1/p) > 1/mean(p)).
+  // fluctuating strongly from row to row (N = 400) the two differ by 20-40%
+  // for T/p (Jensen: mean(1/p) > 1/mean(p)).
   std::vector<double> s_means, y_means, Tp_means, Tp_means_err;  // ratios of the steady means
   theory::ExponentialFit alpha_fit;  // alpha = a exp(b nu) over nu <= alpha_max_nu
   double alpha_max_nu = 0;

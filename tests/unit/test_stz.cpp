@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "theory/energy_balance.hpp"
 
 namespace {
 
@@ -162,4 +163,17 @@ TEST(Stz, FitIsExactOnNoiselessData) {
   EXPECT_NEAR(f.p.kappa, truth.kappa, 1e-6 * truth.kappa);
   EXPECT_NEAR(f.p.zeta, truth.zeta, 1e-6 * truth.zeta);
   EXPECT_LT(f.chi2, 1e-10);
+}
+
+// The steady balance inverts the definition of alpha: a state with sigma,
+// p, T and gd (alpha = <R> sigma gd / T^1.5) gives back its own T/p.
+TEST(EnergyBalance, SteadyTOverPInvertsAlpha) {
+  const double R = 0.7, sigma = 3.0, p = 11.0, T = 0.9, gd = 1.3;
+  const double alpha = R * sigma * gd / std::pow(T, 1.5);
+  EXPECT_NEAR(cdrheo::theory::steady_T_over_p(R, sigma / p, gd / std::sqrt(T), alpha), T / p, 1e-14);
+  // By hand: 0.7 * 0.4 * 0.5 / 2 = 0.07.
+  EXPECT_NEAR(cdrheo::theory::steady_T_over_p(0.7, 0.4, 0.5, 2.0), 0.07, 1e-15);
+  EXPECT_THROW(cdrheo::theory::steady_T_over_p(0.7, 0.4, 0.5, 0.0), cdrheo::Error);
+  EXPECT_THROW(cdrheo::theory::steady_T_over_p(0.7, -0.4, 0.5, 2.0), cdrheo::Error);
+  EXPECT_THROW(cdrheo::theory::steady_T_over_p(0.7, 0.4, NAN, 2.0), cdrheo::Error);
 }
