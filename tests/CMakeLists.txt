@@ -21,8 +21,12 @@ endif()
 if(TEST golden_fig10_lemoney AND TEST golden_fig09_matchincdensity)
   set_tests_properties(golden_fig10_lemoney PROPERTIES DEPENDS "golden_fig09_matchincdensity;golden_fig13_alphavspacking")
 endif()
+# Figure 14 reuses all of figure 10's points (both shear and incline sweeps).
+if(TEST golden_fig14_money AND TEST golden_fig10_lemoney)
+  set_tests_properties(golden_fig14_money PROPERTIES DEPENDS golden_fig10_lemoney)
+endif()
 # Each computes several incline runs (about 2 min on two idle cores): room for a loaded machine.
-foreach(name fig09_matchincdensity fig10_lemoney)
+foreach(name fig09_matchincdensity fig10_lemoney fig14_money)
   if(TEST golden_${name})
     set_tests_properties(golden_${name} PROPERTIES TIMEOUT 1500)
   endif()
