@@ -5,7 +5,7 @@ PRESET ?= quick
 JOBS   ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build test test-unit figures golden bench stress clean
+.PHONY: all deps build test test-unit figures golden bench bench-precision stress clean
 
 all: build
 
@@ -35,6 +35,10 @@ golden: build
 
 bench: build
 	bench/run.sh $(BUILD)
+
+# Work-precision grids (dt x tol) of shear and incline, tables and plots in bench/results/.
+bench-precision: build
+	bench/precision.sh $(BUILD)
 
 # Numerical-stability table (bench/results/stress.txt); a fast subset runs in `make test`.
 stress: build

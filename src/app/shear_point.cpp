@@ -9,6 +9,7 @@
 #include "app/checkpoint.hpp"
 #include "app/progress.hpp"
 #include "app/shear_store.hpp"
+#include "core/cpu_clock.hpp"
 #include "core/error.hpp"
 #include "io/stats_io.hpp"
 #include "io/table.hpp"
@@ -70,8 +71,18 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   check(pt);
   ShearPointResult r;
   r.point = pt;
+  if (ctl.start && !ctl.checkpoint.empty()) throw Error("a run from a given start configuration takes no checkpoint");
+  if (ctl.start && ctl.start->grains.size() != pt.n)
+    throw Error("start configuration holds " + std::to_string(ctl.start->grains.size()) + " grains, not " +
+                std::to_string(pt.n));
   auto t0 = Clock::now();
-  Packing pk = make_packing(pt.n, pt.nu, pt.material, pt.seed);
+  Packing pk;
+  if (ctl.start) {
+    pk.grains = ctl.start->grains;
+    pk.cell = ctl.start->cell;
+  } else {
+    pk = make_packing(pt.n, pt.nu, pt.material, pt.seed);
+  }
   r.packing_seconds = seconds_since(t0);
   r.L = pk.cell.L();
 
@@ -99,6 +110,7 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   };
 
   t0 = Clock::now();
+  const double cpu0 = process_cpu_seconds();
   auto last_checkpoint = t0;
   const auto steps = static_cast<std::int64_t>(std::llround(pt.strain / pt.shear.dstrain));
   Progress progress(label, pt.strain, quiet);
@@ -129,6 +141,7 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   progress.update(sim.strain());
   progress.finish();
   r.wall_seconds = wall_before + seconds_since(t0);
+  r.cpu_seconds = process_cpu_seconds() - cpu0;  // this session's part only, after a resume
   r.steps = steps;
   r.capped_fraction = steps ? static_cast<double>(capped) / steps : 0.0;
   r.max_overlap_over_D = worst / pt.material.mean_diameter();

@@ -50,6 +50,7 @@ struct ShearPointResult {
   double energy_closure = 0;      // (injected - dissipated - dKE) / injected, exact ledger
   double stress_closure = 0;      // (int sigma gd A dt - dissipated - dKE) / int sigma gd A dt
   double wall_seconds = 0, packing_seconds = 0;
+  double cpu_seconds = 0;          // process CPU (all threads) of the run after the packing
   std::vector<Snapshot> snapshots;
 };
 
@@ -63,10 +64,15 @@ std::string distrust_reason(const ShearPointResult& r);
 // every checkpoint_seconds of wall time (between series rows), and removes it
 // when complete; stop_after_strain ends the run early with Stopped after
 // writing a checkpoint (runs in chunks, and the restart tests).
+//
+// start: begin from this configuration (positions, velocities, cell offset;
+// no impulses, so every run from it starts alike) instead of a fresh packing;
+// the strain axis then counts from it. Not combined with checkpoints.
 struct RunControl {
   std::string checkpoint;
   double checkpoint_seconds = 300;
   double stop_after_strain = 1e300;
+  const Snapshot* start = nullptr;
 };
 
 // Thrown when a run stops early on purpose (RunControl::stop_after_strain).

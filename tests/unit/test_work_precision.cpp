@@ -1,0 +1,40 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "measure/work_precision.hpp"
+
+using namespace cdrheo;
+
+TEST(WorkPrecision, DeviationWeighsBothErrorBars) {
+  const measure::MeanError ref{2.0, 0.03, 100, 1}, a{2.1, 0.04, 100, 1};
+  const auto d = measure::deviation(a, ref);
+  EXPECT_NEAR(d.rel, 0.05, 1e-12);
+  EXPECT_NEAR(d.rel_err, 0.025, 1e-12);  // hypot(0.03, 0.04) / 2
+  EXPECT_NEAR(d.z, 2.0, 1e-12);
+  EXPECT_THROW(measure::deviation(a, {0.0, 0.1, 10, 1}), Error);
+}
+
+TEST(WorkPrecision, WindowMeanTakesHalfOpenWindow) {
+  const std::vector<double> s{0.01, 0.02, 0.03, 0.04}, v{1, 2, 3, 10};
+  EXPECT_DOUBLE_EQ(measure::window_mean(s, v, 0.0, 0.03), 2.0);
+  EXPECT_DOUBLE_EQ(measure::window_mean(s, v, 0.01, 0.04), 5.0);
+  EXPECT_TRUE(std::isnan(measure::window_mean(s, v, 0.05, 0.06)));
+}
+
+TEST(WorkPrecision, ParetoFrontKeepsOnlyUndominatedPoints) {
+  // (cost, error): (1, 5) (2, 3) (3, 3) (4, 1) (2.5, 4) (5, NaN)
+  const std::vector<double> cost{1, 2, 3, 4, 2.5, 5}, err{5, 3, 3, 1, 4, NAN};
+  const auto on = measure::pareto_front(cost, err);
+  EXPECT_EQ(on, (std::vector<bool>{true, true, false, true, false, false}));
+}
+
+#include "app/number_list.hpp"
+
+TEST(NumberList, ParsesCommaSeparatedNumbersAndNamesBadEntries) {
+  EXPECT_EQ(app::parse_number_list("1e-4,0.5,2", "--x"), (std::vector<double>{1e-4, 0.5, 2}));
+  EXPECT_THROW(app::parse_number_list("1e-4,abc", "--x"), Error);
+  EXPECT_THROW(app::parse_number_list("1e-4,,2", "--x"), Error);
+  EXPECT_THROW(app::parse_number_list("", "--x"), Error);
+}
