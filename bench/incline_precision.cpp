@@ -36,7 +36,7 @@ struct Cell {
   app::InclineResult r;
   double cpu_per_time = 0, wall_per_time = 0;
   std::vector<measure::Deviation> dev;
-  double err = 0, err_bar = 0, max_abs_z = 0;
+  measure::Worst worst;
 };
 
 }  // namespace
@@ -54,10 +54,9 @@ int main(int argc, char** argv) {
     cli.parse();
     app::finish_incline_options(common, pt);
     const double cpu_start = process_cpu_seconds();
-    auto dts = app::parse_number_list(dt_list, "--dts");
-    auto tols = app::parse_number_list(tol_list, "--tols");
-    std::sort(dts.begin(), dts.end());
-    std::sort(tols.begin(), tols.end(), std::greater<>());
+    const auto grid = app::parse_grid(dt_list, "--dts", tol_list, "--tols");
+    const auto& dts = grid.steps;
+    const auto& tols = grid.tols;
     const double dt_ref = dts.front(), tol_ref = tols.back();
     const std::string out = (app::prepare_output_dir(common.out, "bench") / "work_precision_incline.txt").string();
 
@@ -86,21 +85,15 @@ int main(int argc, char** argv) {
       for (double dt : dts) cells.push_back(run_cell(dt, tol));
     const Cell& ref = *std::find_if(cells.begin(), cells.end(),
                                     [&](const Cell& c) { return c.dt == dt_ref && c.tol == tol_ref; });
-    for (Cell& c : cells)
-      for (const auto& name : kQuantities) {
-        const auto d = measure::deviation(c.r.bulk.at(name), ref.r.bulk.at(name));
-        c.dev.push_back(d);
-        if (std::abs(d.rel) >= c.err) {
-          c.err = std::abs(d.rel);
-          c.err_bar = d.rel_err;
-        }
-        if (std::isfinite(d.z)) c.max_abs_z = std::max(c.max_abs_z, std::abs(d.z));
-      }
+    for (Cell& c : cells) {
+      for (const auto& name : kQuantities) c.dev.push_back(measure::deviation(c.r.bulk.at(name), ref.r.bulk.at(name)));
+      c.worst = measure::worst_of(c.dev);
+    }
     std::vector<double> cost, err;
     for (const Cell& c : cells) {
       const bool is_ref = &c == &ref;
       cost.push_back(is_ref ? std::numeric_limits<double>::quiet_NaN() : c.cpu_per_time);
-      err.push_back(is_ref ? std::numeric_limits<double>::quiet_NaN() : c.err);
+      err.push_back(is_ref ? std::numeric_limits<double>::quiet_NaN() : c.worst.err);
     }
     const auto front = measure::pareto_front(cost, err);
 
@@ -132,7 +125,7 @@ int main(int argc, char** argv) {
         n += std::snprintf(line + n, sizeof line - n, " %.5g %.3g %.4g %.3g %.3g", me.mean, me.error, c.dev[q].rel,
                            c.dev[q].rel_err, c.dev[q].z);
       }
-      std::snprintf(line + n, sizeof line - n, " %.4g %.3g %d %d", c.err, c.err_bar, int(front[i]), int(&c == &ref));
+      std::snprintf(line + n, sizeof line - n, " %.4g %.3g %d %d", c.worst.err, c.worst.err_se, int(front[i]), int(&c == &ref));
       f << line << "\n";
     }
     f << "\n\n# total CPU of the incline grid: " << process_cpu_seconds() - cpu_start << " s\n";

@@ -47,8 +47,8 @@ struct Cell {
   std::vector<double> p_gd2, s_p, T_gd2;  // row invariants
   std::vector<measure::Deviation> dev;  // steady, per quantity
   std::vector<double> short_rel;        // short-window relative difference, per quantity
-  double err = 0, err_bar = 0, short_err = 0;
-  double max_abs_z = 0;
+  measure::Worst worst;                 // of the steady deviations
+  double short_err = 0;                 // largest |short_rel|
 };
 
 void row_invariants(Cell& c) {
@@ -103,10 +103,9 @@ int main(int argc, char** argv) {
     cli.parse();
     app::finish_shear_options(common, pt);
     const double cpu_start = process_cpu_seconds();
-    auto dstrains = app::parse_number_list(dstrain_list, "--dstrains");
-    auto tols = app::parse_number_list(tol_list, "--tols");
-    std::sort(dstrains.begin(), dstrains.end());
-    std::sort(tols.begin(), tols.end(), std::greater<>());
+    const auto grid = app::parse_grid(dstrain_list, "--dstrains", tol_list, "--tols");
+    const auto& dstrains = grid.steps;
+    const auto& tols = grid.tols;
     if (ref_strain == 0) ref_strain = 2 * pt.strain;
     if (short_strain > pt.strain) throw Error("--short must not exceed --strain");
     const auto dir = app::prepare_output_dir(common.out, "bench");
@@ -158,13 +157,9 @@ int main(int argc, char** argv) {
         const double a = measure::window_mean(c.r.series.strain, rows_of(c, q), 0.0, short_strain + 1e-9);
         const double b = measure::window_mean(ref.r.series.strain, rows_of(ref, q), 0.0, short_strain + 1e-9);
         c.short_rel.push_back((a - b) / b);
-        if (std::abs(d.rel) >= c.err) {
-          c.err = std::abs(d.rel);
-          c.err_bar = d.rel_err;
-        }
         c.short_err = std::max(c.short_err, std::abs(c.short_rel.back()));
-        if (std::isfinite(d.z)) c.max_abs_z = std::max(c.max_abs_z, std::abs(d.z));
       }
+      c.worst = measure::worst_of(c.dev);
     }
     // Pareto fronts on CPU seconds per strain (the reference cell excluded:
     // its error is zero by construction).
@@ -181,7 +176,7 @@ int main(int argc, char** argv) {
     std::vector<std::vector<bool>> fronts;
     for (std::size_t q = 0; q < kQuantities.size(); ++q)
       fronts.push_back(front([q](const Cell& c) { return std::abs(c.dev[q].rel); }));
-    fronts.push_back(front([](const Cell& c) { return c.err; }));
+    fronts.push_back(front([](const Cell& c) { return c.worst.err; }));
     fronts.push_back(front([](const Cell& c) { return c.short_err; }));
 
     // Recommendation by a stated rule: the cheapest trusted cell whose steady
@@ -190,7 +185,7 @@ int main(int argc, char** argv) {
     const Cell* best = nullptr;
     for (const Cell& c : cells) {
       const bool is_ref = c.dstrain == h_ref && c.tol == tol_ref;
-      if (is_ref || !app::distrust_reason(c.r).empty() || c.max_abs_z >= 2 || c.short_err >= target) continue;
+      if (is_ref || !app::distrust_reason(c.r).empty() || c.worst.max_abs_z >= 2 || c.short_err >= target) continue;
       if (!best || c.r.cpu_seconds / c.r.point.strain < best->r.cpu_seconds / best->r.point.strain) best = &c;
     }
 
@@ -234,7 +229,7 @@ int main(int argc, char** argv) {
                            c.dev[q].rel, c.dev[q].rel_err, c.dev[q].z, c.short_rel[q]);
       }
       const bool is_ref = c.dstrain == h_ref && c.tol == tol_ref;
-      std::snprintf(line + n, sizeof line - n, " %.4g %.3g %.4g %d %d %d %d %d %d", c.err, c.err_bar, c.short_err,
+      std::snprintf(line + n, sizeof line - n, " %.4g %.3g %.4g %d %d %d %d %d %d", c.worst.err, c.worst.err_se, c.short_err,
                     int(fronts[0][i]), int(fronts[1][i]), int(fronts[2][i]), int(fronts[3][i]), int(fronts[4][i]),
                     int(is_ref));
       f << line << "\n";

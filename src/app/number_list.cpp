@@ -1,6 +1,8 @@
 #include "app/number_list.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -26,6 +28,14 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   }
   if (out.empty()) throw Error(what + ": empty list");
   return out;
+}
+
+StepTolGrid parse_grid(const std::string& steps, const std::string& steps_option, const std::string& tols,
+                       const std::string& tols_option) {
+  StepTolGrid g{parse_number_list(steps, steps_option), parse_number_list(tols, tols_option)};
+  std::sort(g.steps.begin(), g.steps.end());
+  std::sort(g.tols.begin(), g.tols.end(), std::greater<>());
+  return g;
 }
 
 }  // namespace cdrheo::app

@@ -1,5 +1,6 @@
 #include "measure/work_precision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -15,6 +16,18 @@ Deviation deviation(const MeanError& a, const MeanError& ref) {
   d.rel_err = se / std::abs(ref.mean);
   d.z = se > 0 ? diff / se : std::numeric_limits<double>::quiet_NaN();
   return d;
+}
+
+Worst worst_of(const std::vector<Deviation>& devs) {
+  Worst w;
+  for (const Deviation& d : devs) {
+    if (std::abs(d.rel) >= w.err) {
+      w.err = std::abs(d.rel);
+      w.err_se = d.rel_err;
+    }
+    if (std::isfinite(d.z)) w.max_abs_z = std::max(w.max_abs_z, std::abs(d.z));
+  }
+  return w;
 }
 
 double window_mean(const std::vector<double>& key, const std::vector<double>& values, double lo, double hi) {

@@ -19,6 +19,13 @@ struct Deviation {
 };
 Deviation deviation(const MeanError& a, const MeanError& ref);
 
+// Over several quantities: the largest |rel| with its standard error, and the
+// largest |z| (non-finite z skipped), the cell's summary error.
+struct Worst {
+  double err = 0, err_se = 0, max_abs_z = 0;
+};
+Worst worst_of(const std::vector<Deviation>& devs);
+
 // Mean of values[i] over the rows with lo < key[i] <= hi (NaN if none).
 double window_mean(const std::vector<double>& key, const std::vector<double>& values, double lo, double hi);
 

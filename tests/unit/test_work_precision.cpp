@@ -38,3 +38,17 @@ TEST(NumberList, ParsesCommaSeparatedNumbersAndNamesBadEntries) {
   EXPECT_THROW(app::parse_number_list("1e-4,,2", "--x"), Error);
   EXPECT_THROW(app::parse_number_list("", "--x"), Error);
 }
+
+TEST(WorkPrecision, WorstOfTakesLargestErrorWithItsBarAndLargestZ) {
+  const std::vector<measure::Deviation> d{{0.01, 0.02, 0.5}, {-0.03, 0.01, -3.0}, {0.02, 0.001, NAN}};
+  const auto w = measure::worst_of(d);
+  EXPECT_DOUBLE_EQ(w.err, 0.03);
+  EXPECT_DOUBLE_EQ(w.err_se, 0.01);
+  EXPECT_DOUBLE_EQ(w.max_abs_z, 3.0);
+}
+
+TEST(NumberList, GridOrdersStepsUpAndTolerancesDown) {
+  const auto g = app::parse_grid("1e-2,1e-4,1e-3", "--s", "1e-4,1e-2,1e-7", "--t");
+  EXPECT_EQ(g.steps, (std::vector<double>{1e-4, 1e-3, 1e-2}));
+  EXPECT_EQ(g.tols, (std::vector<double>{1e-2, 1e-4, 1e-7}));
+}
