@@ -37,6 +37,7 @@ struct Cell {
   double cpu_per_time = 0, wall_per_time = 0;
   std::vector<measure::Deviation> dev;
   measure::Worst worst;
+  std::string failed;  // why the run gave no steady flow (e.g. the pile never came to rest)
 };
 
 }  // namespace
@@ -70,8 +71,16 @@ int main(int argc, char** argv) {
       char label[96];
       std::snprintf(label, sizeof label, "incline dt=%g tol=%g", dt, tol);
       const double cpu0 = process_cpu_seconds();
-      c.r = app::run_incline_point(q, label, common.quiet);
-      app::require_steady(c.r);
+      try {
+        c.r = app::run_incline_point(q, label, common.quiet);
+        app::require_steady(c.r);
+      } catch (const Error& e) {
+        // A cell that fails is a result (too loose a tolerance may not even
+        // settle the pile); only the reference must succeed.
+        if (dt == dt_ref && tol == tol_ref) throw;
+        c.failed = e.what();
+        return c;
+      }
       // The flow's share of the CPU, by its share of the wall time (the
       // deposition is a fixed cost, not what dt and tol trade).
       const double cpu = process_cpu_seconds() - cpu0, wall = c.r.wall_seconds + c.r.deposition_seconds;
@@ -85,15 +94,21 @@ int main(int argc, char** argv) {
       for (double dt : dts) cells.push_back(run_cell(dt, tol));
     const Cell& ref = *std::find_if(cells.begin(), cells.end(),
                                     [&](const Cell& c) { return c.dt == dt_ref && c.tol == tol_ref; });
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     for (Cell& c : cells) {
+      if (!c.failed.empty()) {
+        c.dev.assign(kQuantities.size(), {nan, nan, nan});
+        c.worst = {nan, nan, nan};
+        continue;
+      }
       for (const auto& name : kQuantities) c.dev.push_back(measure::deviation(c.r.bulk.at(name), ref.r.bulk.at(name)));
       c.worst = measure::worst_of(c.dev);
     }
     std::vector<double> cost, err;
     for (const Cell& c : cells) {
-      const bool is_ref = &c == &ref;
-      cost.push_back(is_ref ? std::numeric_limits<double>::quiet_NaN() : c.cpu_per_time);
-      err.push_back(is_ref ? std::numeric_limits<double>::quiet_NaN() : c.worst.err);
+      const bool skip = &c == &ref || !c.failed.empty();
+      cost.push_back(skip ? nan : c.cpu_per_time);
+      err.push_back(skip ? nan : c.worst.err);
     }
     const auto front = measure::pareto_front(cost, err);
 
@@ -116,6 +131,12 @@ int main(int argc, char** argv) {
       const Cell& c = cells[i];
       if (c.tol != last_tol) f << "\n\n";
       last_tol = c.tol;
+      if (!c.failed.empty()) {  // a row of NaN keeps the blocks aligned; the reason as a comment
+        f << "# dt=" << c.dt << " tol=" << c.tol << " failed: " << c.failed << "\n" << c.dt << " " << c.tol;
+        for (int k = 0; k < 25; ++k) f << " nan";
+        f << "\n";
+        continue;
+      }
       char line[1024];
       int n = std::snprintf(line, sizeof line, "%g %g %.4g %.4g %.4g %.4g %.4g %.4g", c.dt, c.tol, c.wall_per_time,
                             c.cpu_per_time, c.r.sweeps_mean, c.r.capped_fraction, c.r.max_overlap_over_D,

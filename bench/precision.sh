@@ -10,7 +10,7 @@
 #  - nu = 0.82, mu = 0 and nu = 0.78, mu = 0.4 at N = 900 on 6 x 5 grids,
 #    strain 4 and 3 (the frictional solver needs about 6x the sweeps; its
 #    reference stops at tol 1e-6, 1e-7 would cost as much as all other cells);
-#  - incline, quick preset (12 deg, mu = 0, H = 20 <D>): 3 x 3 grid, every cell
+#  - incline, quick preset (12 deg, mu = 0, H = 20 <D>): 3 x 4 grid, every cell
 #    a complete run (deposition, plateau, t_avg = 100).
 # Every shear cell starts from the same steady configuration (a warm-up of
 # strain 1.5 at the preset's dt and tol); rows are 0.01 strain for every dt.
@@ -37,7 +37,7 @@ echo "# work-precision: wall and CPU seconds per case ($(date -u +%FT%TZ), $(gre
 (
   timed main "$build/work_precision" "${common[@]}" --case nu0.80_mu0 --N 2500 --nu 0.80 --mu 0 --strain 4 --ref-strain 8 \
     --dstrains 1e-4,2e-4,5e-4,1e-3,2e-3,5e-3,1e-2 --tols 1e-2,1e-3,1e-4,1e-5,1e-6,1e-7
-  timed incline "$build/incline_precision" --quiet --out "$res" --preset quick --dts 2e-3,4e-3,8e-3 --tols 1e-2,1e-4,1e-6
+  timed incline "$build/incline_precision" --quiet --out "$res" --preset quick --dts 2e-3,4e-3,8e-3 --tols 1e-2,1e-3,1e-4,1e-6
 ) &
 a=$!
 (

@@ -6,9 +6,8 @@
 # (error 0 by definition) is left out.
 # Called by bench/precision.sh:
 #   gnuplot -e "table='...'; outstem='...'; kind='shear'; title_text='...'" bench/work_precision.gp
-stats table using 1 nooutput name 'B'
-nb = B_blocks
 tols = system(sprintf("awk '!/^#/ && NF {print $2}' %s | uniq", table))
+nb = words(tols)  # one block per tolerance
 steps = system(sprintf("awk '!/^#/ && NF {print $1}' %s | sort -g -u", table))
 ns = words(steps)
 pt_of(h) = sum [i = 1:ns] (abs(word(steps, i) / h - 1) < 1e-6 ? i + (i > 2 ? 2 : 0) : 0)
@@ -35,7 +34,6 @@ if (kind eq 'shear') {
 errval(c) = column(refcol) == 1 ? 1/0 : abs(column(c))
 set logscale xy
 set grid
-set key inside top right font ',8' spacing 0.8 opaque box
 set format y '10^{%T}'
 set xlabel xlab
 set ylabel '|relative error|'
@@ -43,6 +41,7 @@ do for [fmt in 'png pdf'] {
   if (fmt eq 'png') { set terminal pngcairo size 1500,1050 font 'Sans,11' } else { set terminal pdfcairo size 10in,7in font 'Sans,8' }
   set output outstem.'.'.fmt
   set multiplot layout 2,3 title title_text font ',12'
+  unset key
   do for [k = 1:np] {
     set title T[k]
     pareto = P[k] > 0 ? sprintf("< awk '!/^#/ && NF && $%d == 1' %s | sort -g -k4", P[k], table) : '/dev/null'
@@ -53,5 +52,13 @@ do for [fmt in 'png pdf'] {
          for [i = 1:ns] 1/0 with points pt i + (i > 2 ? 2 : 0) lc 'black' title steplab.' '.word(steps, i), \
          pareto using 4:(abs(column(Y[k]))) with linespoints dt 2 lw 2 pt 6 ps 2.5 lc 'black' title 'Pareto front'
   }
+  # the legend, once, in a panel of its own
+  set key center center font ',10' spacing 1.1 box
+  unset border; unset tics; unset xlabel; unset ylabel; unset grid; unset title
+  set xrange [0:1]; set yrange [0:1]; unset logscale
+  plot for [b = 1:nb] 1/0 with linespoints lc b lw 1 pt 7 title 'tol '.word(tols, b), \
+       for [i = 1:ns] 1/0 with points pt i + (i > 2 ? 2 : 0) lc 'black' title steplab.' '.word(steps, i), \
+       1/0 with linespoints dt 2 lw 2 pt 6 ps 2.5 lc 'black' title 'Pareto front'
+  set border; set tics; set grid; set logscale xy; set autoscale xy; set xlabel xlab; set ylabel '|relative error|'
   unset multiplot
 }
