@@ -5,7 +5,7 @@ PRESET ?= quick
 JOBS   ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build test test-unit figures report golden bench bench-peers stress incline-height clean
+.PHONY: all deps build test test-unit figures report golden bench bench-peers bench-precision stress incline-height clean
 
 all: build
 
@@ -46,6 +46,10 @@ PEERS ?= bench/peers
 bench-peers: build
 	@paper_scripts/deps.sh lammps libsiconos-numerics-dev
 	bench/peers.sh $(BUILD) $(PEERS)
+
+# Work-precision grids (dt x tol) of shear and incline, tables and plots in bench/results/.
+bench-precision: build
+	bench/precision.sh $(BUILD)
 
 # Numerical-stability table (bench/results/stress.txt); a fast subset runs in `make test`.
 stress: build

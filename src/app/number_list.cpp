@@ -1,6 +1,9 @@
 #include "app/number_list.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -27,6 +30,16 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   if (out.empty() || text.back() == ',')
     throw Error(option + ": '" + text + "' is not a list of " + what + "s (give a list like 8,12,16)");
   return out;
+}
+
+StepTolGrid parse_grid(const std::string& steps, const std::string& steps_option, const std::string& tols,
+                       const std::string& tols_option) {
+  const double inf = std::numeric_limits<double>::infinity();
+  StepTolGrid g{parse_number_list(steps, steps_option, 0, inf, "a positive time step"),
+                parse_number_list(tols, tols_option, 0, inf, "a positive tolerance")};
+  std::sort(g.steps.begin(), g.steps.end());
+  std::sort(g.tols.begin(), g.tols.end(), std::greater<>());
+  return g;
 }
 
 }  // namespace cdrheo::app

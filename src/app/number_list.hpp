@@ -11,4 +11,13 @@ namespace cdrheo::app {
 std::vector<double> parse_number_list(const std::string& text, const std::string& option, double lo, double hi,
                                       const std::string& what);
 
+// A work-precision grid of the benchmark tools: time steps ascending,
+// tolerances descending, so the reference (smallest step, tightest
+// tolerance) is steps.front(), tols.back(). Every entry positive.
+struct StepTolGrid {
+  std::vector<double> steps, tols;
+};
+StepTolGrid parse_grid(const std::string& steps, const std::string& steps_option, const std::string& tols,
+                       const std::string& tols_option);
+
 }  // namespace cdrheo::app
