@@ -49,16 +49,25 @@ int main(int argc, char** argv) {
     const std::string out = (app::prepare_output_dir(common.out, "bench") / "shear_bench.txt").string();
     const auto r = app::run_shear_point(pt, "bench", common.quiet);
     const double wall_per_strain = r.wall_seconds / pt.strain;
+    const double cpu_per_strain = r.cpu_seconds / pt.strain;
+    // Mean solver pairs per step and CPU nanoseconds per contact update.
+    double contacts = 0.0;
+    for (double c : r.series.contacts) contacts += c;
+    if (r.series.rows()) contacts /= static_cast<double>(r.series.rows());
+    double sweeps_total = 0.0;
+    for (double sw : r.series.sweeps_mean) sweeps_total += sw * pt.sample_every;
+    const double ns_per_update = sweeps_total * contacts > 0 ? 1e9 * r.cpu_seconds / (sweeps_total * contacts) : 0.0;
     char line[1024];
     std::snprintf(line, sizeof line,
-                  "%zu %.3f %.2f %g %g %g %g %u %.4f %.1f %.3g %.3g %.3g %.3g %d %d %.4g %.3g %.4g %.3g %.4g %.3g",
+                  "%zu %.3f %.2f %g %g %g %g %u %.4f %.1f %.3g %.3g %.3g %.3g %d %d %.4g %.3g %.4g %.3g %.4g %.3g %.4f %.0f %.2f",
                   pt.n, pt.nu, pt.shear.mu, pt.shear.gamma_dot, pt.shear.dstrain, pt.shear.tol, pt.shear.relax,
                   pt.shear.threads, wall_per_strain, r.steady.at("sweeps").mean, r.capped_fraction,
                   r.max_overlap_over_D, r.mean_overlap_over_D, pt.energy ? r.energy_closure : 0.0, all_finite(r),
                   app::distrust_reason(r).empty() ? 1 : 0,
                   r.steady.at("p_over_gd2").mean, r.steady.at("p_over_gd2").error,
                   r.steady.at("sigma_over_p").mean, r.steady.at("sigma_over_p").error,
-                  r.steady.at("T_over_gd2").mean, r.steady.at("T_over_gd2").error);
+                  r.steady.at("T_over_gd2").mean, r.steady.at("T_over_gd2").error, cpu_per_strain, contacts,
+                  ns_per_update);
     std::printf("%s\n", line);
     {
       const bool fresh = !std::ifstream(out).good();
@@ -71,7 +80,7 @@ int main(int argc, char** argv) {
           << std::thread::hardware_concurrency() << " hardware threads\n"
           << "# N nu mu gamma_dot dstrain tol relax threads wall_s_per_strain sweeps_per_step capped_fraction "
              "max_overlap_D mean_overlap_D energy_closure finite trusted "
-             "p_gd2 p_gd2_err sigma_p sigma_p_err T_gd2 T_gd2_err\n";
+             "p_gd2 p_gd2_err sigma_p sigma_p_err T_gd2 T_gd2_err cpu_s_per_strain contacts cpu_ns_per_update\n";
       }
       f << line << "\n";
     }

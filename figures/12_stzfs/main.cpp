@@ -93,10 +93,10 @@ Runs continue_runs(Grains g0, const LeesEdwardsCell& c0, const ShearParams& p, d
     while (sim.steps() < k15) {
       sim.step();
       track(sim);
-      if (sim.steps() == k05) out.f05 = {sim.grains(), sim.cell()};
-      if (sim.steps() == k10) out.f10 = {sim.grains(), sim.cell()};
+      if (sim.steps() == k05) out.f05 = {sim.grains_by_id(), sim.cell()};
+      if (sim.steps() == k10) out.f10 = {sim.grains_by_id(), sim.cell()};
     }
-    out.f15 = {sim.grains(), sim.cell()};
+    out.f15 = {sim.grains_by_id(), sim.cell()};
   }
   {
     Grains m = g0;
@@ -108,8 +108,8 @@ Runs continue_runs(Grains g0, const LeesEdwardsCell& c0, const ShearParams& p, d
       sim.step();
       track(sim);
     }
-    out.r05_mirror_frame = {sim.grains(), sim.cell()};
-    Grains back = sim.grains();
+    out.r05_mirror_frame = {sim.grains_by_id(), sim.cell()};
+    Grains back = sim.grains_by_id();
     LeesEdwardsCell bc = sim.cell();
     measure::mirror_x(back, bc);
     out.r05 = {back, bc};

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <time.h>
 
 #include "app/checkpoint.hpp"
 #include "app/progress.hpp"
@@ -22,6 +23,12 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 struct Invariants {
@@ -99,6 +106,7 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   };
 
   t0 = Clock::now();
+  const double cpu0 = process_cpu_seconds();
   auto last_checkpoint = t0;
   const auto steps = static_cast<std::int64_t>(std::llround(pt.strain / pt.shear.dstrain));
   Progress progress(label, pt.strain, quiet);
@@ -110,7 +118,7 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
     sim.step();
     sampler.after_step();
     if (next_snap < snap_steps.size() && sim.steps() >= snap_steps[next_snap]) {
-      r.snapshots.push_back({sim.strain(), sim.cell(), sim.grains()});
+      r.snapshots.push_back({sim.strain(), sim.cell(), sim.grains_by_id()});
       ++next_snap;
     }
     capped += sim.last().converged ? 0 : 1;
@@ -129,6 +137,7 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   progress.update(sim.strain());
   progress.finish();
   r.wall_seconds = wall_before + seconds_since(t0);
+  r.cpu_seconds = process_cpu_seconds() - cpu0;
   r.steps = steps;
   r.capped_fraction = steps ? static_cast<double>(capped) / steps : 0.0;
   r.max_overlap_over_D = worst / pt.material.mean_diameter();

@@ -50,6 +50,7 @@ struct ShearPointResult {
   double energy_closure = 0;      // (injected - dissipated - dKE) / injected, exact ledger
   double stress_closure = 0;      // (int sigma gd A dt - dissipated - dKE) / int sigma gd A dt
   double wall_seconds = 0, packing_seconds = 0;
+  double cpu_seconds = 0;  // CPU time of this process over the steps it ran (all threads)
   std::vector<Snapshot> snapshots;
 };
 

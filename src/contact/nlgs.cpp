@@ -91,9 +91,38 @@ struct Sweeper {
   }
 };
 
+// Sums of one class, on a cache line of its own so that threads writing
+// neighbouring classes do not share a line; two slots (even and odd sweeps)
+// so the next sweep can start while a slower thread still reads this one's.
+struct alignas(64) ClassSums {
+  double dp[2], p[2];
+};
+
+// Which classes of each phase a thread sweeps: a contiguous run of classes
+// with about the same number of contacts per thread, so each thread keeps to
+// its own band of stripes (its grains stay in its cache). Results do not
+// depend on the split.
+std::vector<std::size_t> split_phases(const std::vector<std::size_t>& bounds, const std::vector<std::size_t>& phases,
+                                      unsigned nt) {
+  std::vector<std::size_t> cut;  // cut[q * (nt + 1) + t]: first class of thread t in phase q
+  for (std::size_t q = 0; q + 1 < phases.size(); ++q) {
+    const std::size_t first = phases[q], last = phases[q + 1];
+    const double total = static_cast<double>(bounds[last] - bounds[first]);
+    std::size_t k = first;
+    for (unsigned t = 0; t < nt; ++t) {
+      // First class whose contacts start at or past t/nt of the phase's contacts.
+      while (k < last && static_cast<double>(bounds[k] - bounds[first]) < total * t / nt) ++k;
+      cut.push_back(k);
+    }
+    cut.push_back(last);
+  }
+  return cut;
+}
+
 // Sweeps [first, last]; the classes of the schedule in their fixed order,
-// those of one phase on several threads. The per-class sums are reduced in
-// class order, so the stopping decision is the same for any thread count.
+// those of one phase on several threads, one barrier per phase. Every thread
+// reduces the per-class sums in class order after the sweep's last barrier,
+// so all take the same stopping decision, whatever their number.
 template <bool Friction>
 SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& p, double om, int first_sweep,
                                   int last_sweep, WorkerPool* pool) {
@@ -104,23 +133,26 @@ SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& 
     phases = {0, 1};
   }
   const std::size_t classes = bounds.size() - 1;
-  std::vector<double> dp(classes), pp(classes);
+  std::vector<ClassSums> sums(classes);
+  if (!pool || pool->size() < 2 || c.class_begin.empty()) pool = nullptr;
   const unsigned nt = pool ? pool->size() : 1;
+  const std::vector<std::size_t> cut = split_phases(bounds, phases, nt);
   SolveResult res;
   res.converged = false;
   auto job = [&](unsigned tid) {
     for (int sweep = first_sweep; sweep <= last_sweep; ++sweep) {
+      const int slot = sweep & 1;
       for (std::size_t q = 0; q + 1 < phases.size(); ++q) {
-        for (std::size_t k = phases[q] + tid; k < phases[q + 1]; k += nt) sw.pass(bounds[k], bounds[k + 1], dp[k], pp[k]);
+        for (std::size_t k = cut[q * (nt + 1) + tid]; k < cut[q * (nt + 1) + tid + 1]; ++k)
+          sw.pass(bounds[k], bounds[k + 1], sums[k].dp[slot], sums[k].p[slot]);
         if (pool) pool->barrier();
       }
       double sum_dp = 0.0, sum_p = 0.0;
       for (std::size_t k = 0; k < classes; ++k) {
-        sum_dp += dp[k];
-        sum_p += pp[k];
+        sum_dp += sums[k].dp[slot];
+        sum_p += sums[k].p[slot];
       }
       const bool done = sum_dp <= p.tol * sum_p;
-      if (pool) pool->barrier();  // everyone has read dp/pp before the next sweep writes them
       if (tid == 0) {
         res.sweeps = sweep;
         res.residual = sum_p > 0 ? sum_dp / sum_p : 0.0;
@@ -129,11 +161,8 @@ SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& 
       if (done) break;
     }
   };
-  if (pool && nt > 1 && !c.class_begin.empty()) pool->run(job);
-  else {
-    pool = nullptr;
-    job(0);
-  }
+  if (pool) pool->run(job);
+  else job(0);
   return res;
 }
 

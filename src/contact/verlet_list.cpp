@@ -75,10 +75,14 @@ void VerletList::reset_motion(std::size_t n) {
   ++builds_;
 }
 
+double VerletList::cutoff_for(const Grains& g) const {
+  const double r_max = g.size() ? *std::max_element(g.r.begin(), g.r.end()) : 0.0;
+  return 2.0 * r_max + skin_;
+}
+
 void VerletList::build(const Grains& g, const LeesEdwardsCell& cell) {
   const std::size_t n = g.size();
-  const double r_max = n ? *std::max_element(g.r.begin(), g.r.end()) : 0.0;
-  cutoff_ = 2.0 * r_max + skin_;
+  cutoff_ = cutoff_for(g);
   const double L = cell.L();
   if (n > 1 && cutoff_ >= L / 2)
     throw Error("cell of side " + std::to_string(L) + " is too small for its grains: it must exceed " +
@@ -109,8 +113,7 @@ void VerletList::build(const Grains& g, const LeesEdwardsCell& cell) {
 
 void VerletList::build(const Grains& g, const PeriodicStrip& strip) {
   const std::size_t n = g.size();
-  const double r_max = n ? *std::max_element(g.r.begin(), g.r.end()) : 0.0;
-  cutoff_ = 2.0 * r_max + skin_;
+  cutoff_ = cutoff_for(g);
   const double Lx = strip.Lx();
   if (n > 1 && cutoff_ >= Lx / 2)
     throw Error("strip of width " + std::to_string(Lx) + " is too narrow for its grains: it must exceed " +

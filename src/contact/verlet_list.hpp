@@ -34,6 +34,8 @@ class VerletList {
 
   double skin() const { return skin_; }
   double cutoff() const { return cutoff_; }  // largest centre distance of a listed pair
+  // The cutoff a build over these grains will use: 2 r_max + skin.
+  double cutoff_for(const Grains& g) const;
   // Pairs (i < j), sorted by i then j, as 64-bit keys i << 32 | j.
   const std::vector<std::uint64_t>& pairs() const { return pairs_; }
   long builds() const { return builds_; }

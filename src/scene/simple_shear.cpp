@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/material.hpp"
 #include "contact/stripes.hpp"
+#include "core/grain_order.hpp"
 
 namespace cdrheo {
 
@@ -74,14 +75,16 @@ void SimpleShear::update_contacts() {
   contact_geometry();
 }
 
-// New pair list; impulses of pairs that persist carry over (warm start);
-// then the contacts are put in the parallel solver's stripe order.
+// Grains in spatial order first (rows nested in the solver's stripes, see
+// core/grain_order.hpp), then the new pair list; impulses of pairs that
+// persist carry over (warm start); then the contacts are put in the parallel
+// solver's stripe order.
 void SimpleShear::rebuild_contacts() {
+  std::vector<std::uint64_t> old_keys = sort_grains();
   verlet_.build(g_, cell_);
   const auto& pairs = verlet_.pairs();
   std::vector<std::pair<std::uint64_t, std::size_t>> old(c_.size());
-  for (std::size_t k = 0; k < c_.size(); ++k)
-    old[k] = {(static_cast<std::uint64_t>(c_.i[k]) << 32) | c_.j[k], k};
+  for (std::size_t k = 0; k < c_.size(); ++k) old[k] = {old_keys[k], k};
   std::sort(old.begin(), old.end());
   ContactSet fresh;
   fresh.resize(pairs.size());
@@ -99,6 +102,26 @@ void SimpleShear::rebuild_contacts() {
   c_ = std::move(fresh);
   prepare_delassus(c_, g_, frictional());
   schedule_by_stripes(c_, g_, cell_.L(), verlet_.cutoff());
+}
+
+// Puts the grains in spatial order and returns the pair key (lower index
+// first, in the new order) of every current contact. Swapping i and j
+// flips n and t together, which leaves P_n and P_t as they are.
+std::vector<std::uint64_t> SimpleShear::sort_grains() {
+  const double L = cell_.L(), cutoff = verlet_.cutoff_for(g_);
+  const int cols = std::max(1, static_cast<int>(std::floor(L / cutoff)));
+  const int S = stripe_count(L, cutoff);
+  const int rows = S > 0 ? S * std::max(1, static_cast<int>(std::floor(L / S / cutoff))) : cols;
+  const std::vector<std::uint32_t> order = spatial_order(g_, {-L / 2, -L / 2, L, L, rows, cols});
+  std::vector<std::uint32_t> place(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) place[order[k]] = static_cast<std::uint32_t>(k);
+  permute_grains(g_, order);
+  std::vector<std::uint64_t> keys(c_.size());
+  for (std::size_t k = 0; k < c_.size(); ++k) {
+    const std::uint64_t a = place[c_.i[k]], b = place[c_.j[k]];
+    keys[k] = a < b ? (a << 32) | b : (b << 32) | a;
+  }
+  return keys;
 }
 
 void SimpleShear::contact_geometry() {

@@ -18,6 +18,7 @@
 #include "contact/contact_set.hpp"
 #include "contact/nlgs.hpp"
 #include "contact/verlet_list.hpp"
+#include "core/grain_order.hpp"
 #include "core/grains.hpp"
 #include "core/lees_edwards.hpp"
 #include "core/worker_pool.hpp"
@@ -80,7 +81,10 @@ class SimpleShear {
   void enable_energy(bool on) { want_energy_ = on; }
 
   const ShearParams& params() const { return p_; }
+  // The grains in the solver's spatial order, which changes at list rebuilds
+  // (core/grain_order.hpp): follow a grain by its id, or take grains_by_id().
   const Grains& grains() const { return g_; }
+  Grains grains_by_id() const { return in_id_order(g_); }
   Grains& grains_mut() { return g_; }
   const ContactSet& contacts() const { return c_; }
   const LeesEdwardsCell& cell() const { return cell_; }
@@ -101,6 +105,7 @@ class SimpleShear {
  private:
   void update_contacts();
   void rebuild_contacts();
+  std::vector<std::uint64_t> sort_grains();
   void contact_geometry();
   void free_flight();
   void solve();
