@@ -1,6 +1,7 @@
 #include "contact/nlgs.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace cdrheo {
@@ -94,8 +95,11 @@ struct Sweeper {
 // Sums of one class, on a cache line of its own so that threads writing
 // neighbouring classes do not share a line; two slots (even and odd sweeps)
 // so the next sweep can start while a slower thread still reads this one's.
-struct alignas(64) ClassSums {
+// `done` is the last sweep the class has finished, for the classes that wait
+// on it.
+struct alignas(64) ClassState {
   double dp[2], p[2];
+  std::atomic<int> done;
 };
 
 // Which classes of each phase a thread sweeps: a contiguous run of classes
@@ -119,10 +123,39 @@ std::vector<std::size_t> split_phases(const std::vector<std::size_t>& bounds, co
   return cut;
 }
 
+// For every class, the classes of earlier phases of the same sweep that last
+// touched one of its grains (CSR: wait[begin[k]..begin[k+1])). Waiting for
+// them, and for nothing else, gives every class the grain state the serial
+// sweep would give it: classes of one phase share no grain, and the sweep
+// ends on a barrier.
+void intra_sweep_waits(const ContactSet& c, std::size_t n_grains, const std::vector<std::size_t>& bounds,
+                       const std::vector<std::size_t>& phases, std::vector<std::size_t>& begin,
+                       std::vector<std::size_t>& wait) {
+  std::vector<long> last(n_grains, -1);  // last class (in sweep order) touching the grain
+  begin.assign(1, 0);
+  wait.clear();
+  for (std::size_t q = 0; q + 1 < phases.size(); ++q) {
+    for (std::size_t k = phases[q]; k < phases[q + 1]; ++k) {
+      for (std::size_t m = bounds[k]; m < bounds[k + 1]; ++m)
+        for (const std::uint32_t gi : {c.i[m], c.j[m]}) {
+          const long o = last[gi];
+          if (o >= 0 && static_cast<std::size_t>(o) < phases[q] &&
+              std::find(wait.begin() + static_cast<long>(begin.back()), wait.end(), static_cast<std::size_t>(o)) ==
+                  wait.end())
+            wait.push_back(static_cast<std::size_t>(o));
+        }
+      begin.push_back(wait.size());
+    }
+    for (std::size_t k = phases[q]; k < phases[q + 1]; ++k)
+      for (std::size_t m = bounds[k]; m < bounds[k + 1]; ++m) last[c.i[m]] = last[c.j[m]] = static_cast<long>(k);
+  }
+}
+
 // Sweeps [first, last]; the classes of the schedule in their fixed order,
-// those of one phase on several threads, one barrier per phase. Every thread
-// reduces the per-class sums in class order after the sweep's last barrier,
-// so all take the same stopping decision, whatever their number.
+// those of one phase on several threads. Inside a sweep a class waits only
+// for the classes it depends on; the sweep ends on one barrier, after which
+// every thread reduces the per-class sums in class order, so all take the
+// same stopping decision, whatever their number.
 template <bool Friction>
 SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& p, double om, int first_sweep,
                                   int last_sweep, WorkerPool* pool) {
@@ -133,24 +166,31 @@ SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& 
     phases = {0, 1};
   }
   const std::size_t classes = bounds.size() - 1;
-  std::vector<ClassSums> sums(classes);
+  std::vector<ClassState> cls(classes);
+  for (auto& s : cls) s.done.store(first_sweep - 1, std::memory_order_relaxed);
   if (!pool || pool->size() < 2 || c.class_begin.empty()) pool = nullptr;
   const unsigned nt = pool ? pool->size() : 1;
   const std::vector<std::size_t> cut = split_phases(bounds, phases, nt);
+  std::vector<std::size_t> wait_begin, wait;
+  if (pool) intra_sweep_waits(c, g.size(), bounds, phases, wait_begin, wait);
   SolveResult res;
   res.converged = false;
   auto job = [&](unsigned tid) {
     for (int sweep = first_sweep; sweep <= last_sweep; ++sweep) {
       const int slot = sweep & 1;
-      for (std::size_t q = 0; q + 1 < phases.size(); ++q) {
-        for (std::size_t k = cut[q * (nt + 1) + tid]; k < cut[q * (nt + 1) + tid + 1]; ++k)
-          sw.pass(bounds[k], bounds[k + 1], sums[k].dp[slot], sums[k].p[slot]);
-        if (pool) pool->barrier();
-      }
+      for (std::size_t q = 0; q + 1 < phases.size(); ++q)
+        for (std::size_t k = cut[q * (nt + 1) + tid]; k < cut[q * (nt + 1) + tid + 1]; ++k) {
+          if (pool) {
+            for (std::size_t w = wait_begin[k]; w < wait_begin[k + 1]; ++w) WorkerPool::wait_until(cls[wait[w]].done, sweep);
+          }
+          sw.pass(bounds[k], bounds[k + 1], cls[k].dp[slot], cls[k].p[slot]);
+          cls[k].done.store(sweep, std::memory_order_release);
+        }
+      if (pool) pool->barrier();
       double sum_dp = 0.0, sum_p = 0.0;
       for (std::size_t k = 0; k < classes; ++k) {
-        sum_dp += sums[k].dp[slot];
-        sum_p += sums[k].p[slot];
+        sum_dp += cls[k].dp[slot];
+        sum_p += cls[k].p[slot];
       }
       const bool done = sum_dp <= p.tol * sum_p;
       if (tid == 0) {

@@ -49,6 +49,11 @@ void WorkerPool::run(const std::function<void(unsigned)>& job) {
   done_cv_.wait(lock, [&] { return running_ == 0; });
 }
 
+void WorkerPool::wait_until(const std::atomic<int>& v, int at_least) {
+  for (int spins = 0; v.load(std::memory_order_acquire) < at_least; ++spins)
+    if (spins > 2000) std::this_thread::yield();  // oversubscribed machine: give the core away
+}
+
 void WorkerPool::barrier() {
   if (n_ == 1) return;
   const unsigned s = sense_.load(std::memory_order_relaxed);

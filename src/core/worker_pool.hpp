@@ -1,7 +1,7 @@
 #pragma once
 // A few persistent threads that run one job together (fork-join) and a
 // barrier for lockstep phases inside it. Used by the parallel NLGS, where a
-// step needs three barriers per sweep and thread start-up per step would
+// step needs a barrier per sweep and thread start-up per step would
 // cost more than the work.
 #include <atomic>
 #include <condition_variable>
@@ -24,6 +24,9 @@ class WorkerPool {
   void run(const std::function<void(unsigned)>& job);
   // All threads of the running job meet here.
   void barrier();
+  // Waits until `v` (set by another thread of the job) reaches `at_least`;
+  // spins, then gives the core away as the barrier does.
+  static void wait_until(const std::atomic<int>& v, int at_least);
 
  private:
   void worker(unsigned tid);
