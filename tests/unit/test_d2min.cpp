@@ -362,7 +362,7 @@ TEST(Mirror, EngineShearOfMirrorIsReversedShear) {
   const int steps = 40;
   for (int k = 0; k < steps; ++k) sim.step();
   const double gamma = steps * p.dstrain;
-  Grains back = sim.grains();
+  Grains back = sim.grains_by_id();
   LeesEdwardsCell back_cell = sim.cell();
   mirror_x(back, back_cell);
   const double L = a.cell.L();

@@ -151,6 +151,11 @@ TEST(LeesEdwards, OffsetStaysReducedOverManyIncrements) {
   EXPECT_NEAR(cell.offset(), L + 0.05 - 0.073, 1e-14);
 }
 
+// A two-grain contact seen from grain id 0 towards id 1: +1, or -1 when the
+// spatial sort of the grains (core/grain_order.hpp) stored it the other way
+// round (n, t and dy flip; P_n, P_t do not).
+double orientation(const SimpleShear& s) { return s.grains().id[s.contacts().i[0]] == 0 ? 1.0 : -1.0; }
+
 // Two grains (R = 0.7, m = 1.96) touching across the top boundary with
 // offset 1: i (grain 0) at (0.2, L/2 - 0.5), j's image above at
 // (0.2 + s 0.84, L/2 + 0.62), so l = (s 0.84, 1.12), |l| = 1.4, n = (0.6 s, 0.8).
@@ -173,15 +178,16 @@ TEST(LeesEdwards, ShearContactAcrossTopBoundarySeesAffineJump) {
       sim.step();
       const auto& c = sim.contacts();
       ASSERT_EQ(c.size(), 1u);
-      EXPECT_EQ(c.i[0], 0u);
-      EXPECT_EQ(c.j[0], 1u);
-      EXPECT_NEAR(c.dy[0], 1.12, 1e-13);  // image above, not 1.12 - L
-      EXPECT_NEAR(c.nx[0], 0.6 * s, 1e-13);
-      EXPECT_NEAR(c.ny[0], 0.8, 1e-13);
+      EXPECT_EQ(sim.grains().id[c.i[0]] + sim.grains().id[c.j[0]], 1u);  // the pair {0, 1}
+      const double o = orientation(sim);
+      const double dy = o * c.dy[0], nx = o * c.nx[0], ny = o * c.ny[0];
+      EXPECT_NEAR(dy, 1.12, 1e-13);  // image above, not 1.12 - L
+      EXPECT_NEAR(nx, 0.6 * s, 1e-13);
+      EXPECT_NEAR(ny, 0.8, 1e-13);
       EXPECT_NEAR(c.dist[0], 1.4, 1e-13);
       EXPECT_NEAR(c.gap[0], 0.0, 1e-13);
       EXPECT_NEAR(c.bias_n[0], c.gap[0] / sim.dt() + gd * 1.12 * 0.6 * s, 1e-9);
-      const Grains& q = sim.grains();
+      const Grains q = sim.grains_by_id();
       if (s > 0) {
         EXPECT_EQ(c.pn[0], 0.0);
         EXPECT_EQ(q.vx[0], 0.0);
@@ -189,15 +195,15 @@ TEST(LeesEdwards, ShearContactAcrossTopBoundarySeesAffineJump) {
         EXPECT_EQ(q.vx[1], 0.0);
         EXPECT_EQ(q.vy[1], 0.0);
       } else {
-        const double un = gd * c.dy[0] * c.nx[0] + c.gap[0] / sim.dt();
+        const double un = gd * dy * nx + c.gap[0] / sim.dt();
         EXPECT_NEAR(c.pn[0], -un * c.inv_wn[0], 1e-12);
         EXPECT_NEAR(c.pn[0], 1.344 * 1.96 / 2, 1e-9);
         // End-of-step: the solver closed the total normal velocity.
         const double dvx = q.vx[1] - q.vx[0], dvy = q.vy[1] - q.vy[0];
-        EXPECT_NEAR(dvx * c.nx[0] + dvy * c.ny[0] + c.bias_n[0], 0.0, 1e-12);
+        EXPECT_NEAR(dvx * nx + dvy * ny + c.bias_n[0], 0.0, 1e-12);
         // j is pushed along +n = (-0.6, 0.8), i along -n.
-        EXPECT_NEAR(q.vx[1], c.pn[0] * c.nx[0] / 1.96, 1e-12);
-        EXPECT_NEAR(q.vy[1], c.pn[0] * c.ny[0] / 1.96, 1e-12);
+        EXPECT_NEAR(q.vx[1], c.pn[0] * nx / 1.96, 1e-12);
+        EXPECT_NEAR(q.vy[1], c.pn[0] * ny / 1.96, 1e-12);
         EXPECT_NEAR(q.vx[0], -q.vx[1], 1e-15);
         EXPECT_NEAR(q.vy[0], -q.vy[1], 1e-15);
         EXPECT_LT(q.vx[1], 0.0);
@@ -329,13 +335,14 @@ TEST(LeesEdwards, TranslatedPairStraddlingBoundaryIsTheSameContact) {
     ASSERT_EQ(c.size(), 1u);
     // The pair really straddles the boundary in the primitive cell.
     EXPECT_GT(std::abs(sim.grains().y[1] - sim.grains().y[0]), L / 2);
+    const double o = orientation(sim) * orientation(ref);
     EXPECT_NEAR(c.gap[0], r.gap[0], 1e-12);
     EXPECT_NEAR(c.dist[0], r.dist[0], 1e-12);
-    EXPECT_NEAR(c.dy[0], r.dy[0], 1e-12);
-    EXPECT_NEAR(c.nx[0], r.nx[0], 1e-12);
-    EXPECT_NEAR(c.ny[0], r.ny[0], 1e-12);
+    EXPECT_NEAR(o * c.dy[0], r.dy[0], 1e-12);
+    EXPECT_NEAR(o * c.nx[0], r.nx[0], 1e-12);
+    EXPECT_NEAR(o * c.ny[0], r.ny[0], 1e-12);
     EXPECT_NEAR(c.pn[0], r.pn[0], 1e-10);
-    EXPECT_NEAR(sim.grains().vx[1], ref.grains().vx[1], 1e-11);
-    EXPECT_NEAR(sim.grains().vy[1], ref.grains().vy[1], 1e-11);
+    EXPECT_NEAR(sim.grains_by_id().vx[1], ref.grains_by_id().vx[1], 1e-11);
+    EXPECT_NEAR(sim.grains_by_id().vy[1], ref.grains_by_id().vy[1], 1e-11);
   }
 }
