@@ -40,11 +40,10 @@ void add_run_control_options(Cli& cli, RunControl& ctl) {
 
 void finish_shear_options(const CommonOptions& common, ShearPoint& pt) {
   pt.seed = common.seed;
-  // Solver threads only when asked for: measured on this 2-core machine, the
-  // striped parallel NLGS is slower than one thread today (1.44 vs 2.1-5.3 s
-  // per strain at N = 2500), most likely false sharing of velocities of grains
-  // that sit in different stripes but on the same cache lines (grains are not
-  // yet sorted in space). Results do not depend on the count.
+  // Solver threads only when asked for: on this shared 2-core machine two
+  // solver threads are 1.8x faster than one at mu = 0 but no faster at
+  // mu = 0.4 (N = 2500, README Benchmarks), and sweeps already fill the cores
+  // with points. Results do not depend on the count.
   pt.shear.threads = common.threads > 0 ? static_cast<unsigned>(common.threads) : 1u;
   if (pt.avg_from >= pt.strain)
     throw Error("--avg-from (" + std::to_string(pt.avg_from) + ") must be below --strain (" +
