@@ -122,7 +122,7 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
     sim.step();
     sampler.after_step();
     if (next_snap < snap_steps.size() && sim.steps() >= snap_steps[next_snap]) {
-      r.snapshots.push_back({sim.strain(), sim.cell(), sim.grains()});
+      r.snapshots.push_back({sim.strain(), sim.cell(), sim.grains_by_id()});
       ++next_snap;
     }
     capped += sim.last().converged ? 0 : 1;

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/material.hpp"
 #include "contact/stripes.hpp"
+#include "core/grain_order.hpp"
 
 namespace cdrheo {
 
@@ -74,31 +75,63 @@ void SimpleShear::update_contacts() {
   contact_geometry();
 }
 
-// New pair list; impulses of pairs that persist carry over (warm start);
-// then the contacts are put in the parallel solver's stripe order.
+// Grains in spatial order first (rows nested in the solver's stripes, see
+// core/grain_order.hpp), then the new pair list; impulses of pairs that
+// persist carry over (warm start); then the contacts are put in the parallel
+// solver's stripe order. Inside a stripe class the contacts go by the ids of
+// their grains, which are random in space (the packing's insertion order):
+// at mu = 0.4 this Gauss-Seidel order needed about 30% fewer sweeps than the
+// row-by-row order of the sorted grains (bench, N = 2500, nu = 0.8), and a
+// class's grains still sit together in memory.
 void SimpleShear::rebuild_contacts() {
+  std::vector<std::uint64_t> old_keys = sort_grains();
   verlet_.build(g_, cell_);
-  const auto& pairs = verlet_.pairs();
   std::vector<std::pair<std::uint64_t, std::size_t>> old(c_.size());
-  for (std::size_t k = 0; k < c_.size(); ++k)
-    old[k] = {(static_cast<std::uint64_t>(c_.i[k]) << 32) | c_.j[k], k};
+  for (std::size_t k = 0; k < c_.size(); ++k) old[k] = {old_keys[k], k};
   std::sort(old.begin(), old.end());
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> by_id;  // (id pair, index pair)
+  by_id.reserve(verlet_.pairs().size());
+  for (const std::uint64_t key : verlet_.pairs()) {
+    const std::uint64_t a = g_.id[key >> 32], b = g_.id[key & 0xffffffffu];
+    by_id.push_back({a < b ? (a << 32) | b : (b << 32) | a, key});
+  }
+  std::sort(by_id.begin(), by_id.end());
   ContactSet fresh;
-  fresh.resize(pairs.size());
-  std::size_t o = 0;
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    fresh.i[k] = static_cast<std::uint32_t>(pairs[k] >> 32);
-    fresh.j[k] = static_cast<std::uint32_t>(pairs[k] & 0xffffffffu);
+  fresh.resize(by_id.size());
+  for (std::size_t k = 0; k < by_id.size(); ++k) {
+    const std::uint64_t key = by_id[k].second;
+    fresh.i[k] = static_cast<std::uint32_t>(key >> 32);
+    fresh.j[k] = static_cast<std::uint32_t>(key & 0xffffffffu);
     fresh.pn[k] = fresh.pt[k] = 0.0;
-    while (o < old.size() && old[o].first < pairs[k]) ++o;
-    if (o < old.size() && old[o].first == pairs[k]) {
-      fresh.pn[k] = c_.pn[old[o].second];
-      fresh.pt[k] = c_.pt[old[o].second];
+    const auto o = std::lower_bound(old.begin(), old.end(), std::pair<std::uint64_t, std::size_t>{key, 0});
+    if (o != old.end() && o->first == key) {
+      fresh.pn[k] = c_.pn[o->second];
+      fresh.pt[k] = c_.pt[o->second];
     }
   }
   c_ = std::move(fresh);
   prepare_delassus(c_, g_, frictional());
   schedule_by_stripes(c_, g_, cell_.L(), verlet_.cutoff());
+}
+
+// Puts the grains in spatial order and returns the pair key (lower index
+// first, in the new order) of every current contact. Swapping i and j
+// flips n and t together, which leaves P_n and P_t as they are.
+std::vector<std::uint64_t> SimpleShear::sort_grains() {
+  const double L = cell_.L(), cutoff = verlet_.cutoff_for(g_);
+  const int cols = std::max(1, static_cast<int>(std::floor(L / cutoff)));
+  const int S = stripe_count(L, cutoff);
+  const int rows = S > 0 ? S * std::max(1, static_cast<int>(std::floor(L / S / cutoff))) : cols;
+  const std::vector<std::uint32_t> order = spatial_order(g_, {-L / 2, -L / 2, L, L, rows, cols});
+  std::vector<std::uint32_t> place(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) place[order[k]] = static_cast<std::uint32_t>(k);
+  permute_grains(g_, order);
+  std::vector<std::uint64_t> keys(c_.size());
+  for (std::size_t k = 0; k < c_.size(); ++k) {
+    const std::uint64_t a = place[c_.i[k]], b = place[c_.j[k]];
+    keys[k] = a < b ? (a << 32) | b : (b << 32) | a;
+  }
+  return keys;
 }
 
 void SimpleShear::contact_geometry() {
