@@ -21,6 +21,13 @@ using namespace cdrheo;
 
 namespace {
 
+// The columns of the result line, in order (also the table header; bench/stress.sh
+// asks for them with --print-columns, so its table cannot drift from this line).
+constexpr const char* kColumns =
+    "N nu mu gamma_dot dstrain tol relax threads wall_s_per_strain sweeps_per_step capped_fraction "
+    "max_overlap_D mean_overlap_D energy_closure finite trusted "
+    "p_gd2 p_gd2_err sigma_p sigma_p_err T_gd2 T_gd2_err cpu_s_per_strain contacts cpu_ns_per_update";
+
 // 1 if every series value is finite (no NaN or infinity anywhere in the run).
 int all_finite(const app::ShearPointResult& r) {
   for (const auto* c : r.series.columns())
@@ -44,7 +51,13 @@ int main(int argc, char** argv) {
       pt.strain = 2.0;
       pt.avg_from = 1.0;
     });
+    bool print_columns = false;
+    cli.add_flag("--print-columns", print_columns, "print the names of the result line's columns and exit");
     cli.parse();
+    if (print_columns) {
+      std::printf("%s\n", kColumns);
+      return 0;
+    }
     app::finish_shear_options(common, pt);
     const std::string out = (app::prepare_output_dir(common.out, "bench") / "shear_bench.txt").string();
     const auto r = app::run_shear_point(pt, "bench", common.quiet);
@@ -78,9 +91,7 @@ int main(int argc, char** argv) {
         uname(&u);
         f << "# cdrheo shear benchmark, code " << io::code_version() << ", " << u.machine << " " << u.release << ", "
           << std::thread::hardware_concurrency() << " hardware threads\n"
-          << "# N nu mu gamma_dot dstrain tol relax threads wall_s_per_strain sweeps_per_step capped_fraction "
-             "max_overlap_D mean_overlap_D energy_closure finite trusted "
-             "p_gd2 p_gd2_err sigma_p sigma_p_err T_gd2 T_gd2_err cpu_s_per_strain contacts cpu_ns_per_update\n";
+          << "# " << kColumns << "\n";
       }
       f << line << "\n";
     }

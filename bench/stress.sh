@@ -18,7 +18,7 @@ else
 fi
 {
   echo "# cdrheo stress table ($(date -u +%F), $(nproc) cores); columns after the case name:"
-  echo "# status N nu mu gamma_dot dstrain tol relax threads wall_s_per_strain sweeps_per_step capped_fraction max_overlap_D mean_overlap_D energy_closure finite trusted p_gd2 p_gd2_err sigma_p sigma_p_err T_gd2 T_gd2_err"
+  echo "# status $("$build/shear_bench" --print-columns)"
 } > "$res"
 fails=0
 run() {  # name, then shear_bench options
