@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/shear_point.hpp"
+#include "core/cpu_clock.hpp"
 #include "core/error.hpp"
 #include "core/grains.hpp"
 #include "core/material.hpp"
@@ -276,11 +277,13 @@ TEST(ShearPhysics, PackingHitsTargetAndIsDeterministic) {
 // nu = 0.89 is above random close packing (~0.84): make_packing must give up
 // with an Error, not hang. Measured: 2.7 s (N = 100) with the staged-growth
 // packing code of this writing; 11-13.5 s with the earlier version.
+// The packing gives up instead of hanging: bounded in CPU time (not wall
+// time, which a loaded machine inflates; about 3 s measured).
 TEST(ShearPhysics, UnreachablePackingThrowsQuickly) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = cdrheo::process_cpu_seconds();
   EXPECT_THROW(cdrheo::make_packing(100, 0.89, Material{}, 3), cdrheo::Error);
-  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[measured] nu=0.89 throws after %.2f s\n", sec);
+  const double sec = cdrheo::process_cpu_seconds() - cpu0;
+  std::printf("[measured] nu=0.89 throws after %.2f CPU s\n", sec);
   EXPECT_LT(sec, 20.0);
   EXPECT_THROW(cdrheo::make_packing(100, 0.95, Material{}, 3), cdrheo::Error);
   EXPECT_THROW(cdrheo::make_packing(0, 0.5, Material{}, 3), cdrheo::Error);
