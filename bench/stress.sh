@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `make stress`: numerical-stability stress table of simple shear. One line
-# per case in bench/results/stress.txt: whether it ran to the end, overlaps,
+# per case in bench/results/stress.txt (and as HDF5 in stress.h5): whether it ran to the end, overlaps,
 # share of steps at the sweep cap, energy-closure error, NaN check and the
 # observables, to compare with the nominal case (nu = 0.8, mu = 0, gd = 1,
 # dt*gd = 1e-3, tol = 1e-4). A case beyond the solver's reach must end with
@@ -61,6 +61,14 @@ fi
 # one (trusted = 0) has said so in a warning and is listed as such.
 awk '$2 == "ran" && ($17 != 1 || ($16 > 1e-8 || $16 < -1e-8)) { print "stress: case " $1 " has NaN or an open energy ledger"; bad = 1 } END { exit bad }' "$res" >&2 || fails=$((fails+1))
 cat "$res"
-[ "$fast" = "--fast" ] && rm -rf "$out"
+# The same table as HDF5 with the provenance of this build (stress.h5 beside stress.txt).
+"$build/stress_table_h5" --quiet --in "$res" --out-file "${res%.txt}.h5" || { echo "stress: HDF5 table not written" >&2; fails=$((fails+1)); }
+if [ "$fast" = "--fast" ]; then
+  # The fast table must come back from HDF5 with every case.
+  cases=$(grep -vc '^#' "$res")
+  h5cases=$(h5dump -a /table/N/cases "${res%.txt}.h5" 2>/dev/null | sed -n 's/.*(0): "\(.*\)".*/\1/p' | tr '|' '\n' | grep -c .) || h5cases=0
+  [ "$cases" -eq "$h5cases" ] || { echo "stress: stress.h5 has $h5cases cases, the table $cases" >&2; fails=$((fails+1)); }
+  rm -rf "$out"
+fi
 echo "stress: $fails failing cases"
 [ $fails -eq 0 ]
