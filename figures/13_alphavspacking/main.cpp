@@ -19,14 +19,7 @@ int main(int argc, char** argv) {
                   "dimensionless", true, true);
     auto fit = [](app::FigureOutput& out, io::H5Writer& h5, const app::SweepOutcome& mu0, const app::SweepOutcome*) {
       const theory::ExponentialFit f = app::fit_alpha_vs_nu(mu0, fit_max_nu);
-      h5.attr("/fit_mu0", "model", std::string("alpha = a exp(b nu), weighted least squares on ln alpha"));
-      h5.attr("/fit_mu0", "a", f.a);
-      h5.attr("/fit_mu0", "a_err", f.a_err);
-      h5.attr("/fit_mu0", "b", f.b);
-      h5.attr("/fit_mu0", "b_err", f.b_err);
-      h5.attr("/fit_mu0", "chi2", f.chi2);
-      h5.attr("/fit_mu0", "dof", static_cast<std::int64_t>(f.dof));
-      h5.attr("/fit_mu0", "max_nu", fit_max_nu);
+      app::write_alpha_fit(h5, "/fit_mu0", f, fit_max_nu);
       io::write_table(out.file("fit_mu0.dat"), {"a", "a_err", "b", "b_err", "chi2", "dof", "max_nu"},
                       {{f.a}, {f.a_err}, {f.b}, {f.b_err}, {f.chi2}, {static_cast<double>(f.dof)}, {fit_max_nu}},
                       out.header_lines());

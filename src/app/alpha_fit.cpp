@@ -16,4 +16,15 @@ theory::ExponentialFit fit_alpha_vs_nu(const SweepOutcome& sweep, double max_nu)
   return theory::fit_exponential(nu, a, e);
 }
 
+void write_alpha_fit(io::H5Writer& h5, const std::string& group, const theory::ExponentialFit& f, double max_nu) {
+  h5.attr(group, "model", "alpha = a exp(b nu), weighted least squares on ln alpha over trusted points with nu <= max_nu");
+  h5.attr(group, "a", f.a);
+  h5.attr(group, "a_err", f.a_err);
+  h5.attr(group, "b", f.b);
+  h5.attr(group, "b_err", f.b_err);
+  h5.attr(group, "chi2", f.chi2);
+  h5.attr(group, "dof", f.dof);
+  h5.attr(group, "max_nu", max_nu);
+}
+
 }  // namespace cdrheo::app

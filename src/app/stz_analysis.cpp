@@ -143,14 +143,7 @@ void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnal
   h5.attr(g, "sigma_over_p_at_reference_rate_err", a.s_at_reference_err);
 
   const std::string ga = group + "/alpha_fit";
-  h5.attr(ga, "model", "alpha = a exp(b nu) over trusted points with nu <= max_nu (figure 13)");
-  h5.attr(ga, "a", a.alpha_fit.a);
-  h5.attr(ga, "a_err", a.alpha_fit.a_err);
-  h5.attr(ga, "b", a.alpha_fit.b);
-  h5.attr(ga, "b_err", a.alpha_fit.b_err);
-  h5.attr(ga, "chi2", a.alpha_fit.chi2);
-  h5.attr(ga, "dof", a.alpha_fit.dof);
-  h5.attr(ga, "max_nu", a.alpha_max_nu);
+  write_alpha_fit(h5, ga, a.alpha_fit, a.alpha_max_nu);
 
   const std::string gc = group + "/closure";
   h5.attr(gc, "relation", "T/p = <R> (sigma/p) (gd/sqrt T) / alpha (steady energy balance)");
