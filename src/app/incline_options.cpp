@@ -8,6 +8,10 @@ void apply_incline_preset(const std::string& preset, InclinePoint& pt) {
   pt.incline.theta_deg = 12.0;
   pt.incline.mu = 0.0;
   pt.pile.Lx_D = 20.0;
+  // Work-precision (README): tol 1e-3 costs 0.62x the CPU of 1e-4 and the
+  // incline grid resolves no bias from it; the dt are kept (local dt*gd of the
+  // profile about 1.9e-3 quick, 1e-3 paper).
+  pt.incline.tol = 1e-3;
   if (preset == "paper") {
     pt.pile.H_D = 50.0;
     pt.incline.dt = 2e-3;

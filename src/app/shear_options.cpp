@@ -4,7 +4,17 @@
 
 namespace cdrheo::app {
 
+void apply_shear_numerics(const std::string& preset, ShearParams& shear) {
+  // tol 1e-3 gives the errors of 1e-4 (they agree to 0.1% down to 1e-7 at
+  // fixed dt; the error is set by dt) for 0.6-0.8x the CPU. The paper preset
+  // halves dt: its integrator bias (sigma/p +0.45%, T -1% at 1e-3) would
+  // otherwise be the size of its statistical errors; 1.2x the CPU.
+  shear.tol = 1e-3;
+  shear.dstrain = preset == "paper" ? 5e-4 : 1e-3;
+}
+
 void apply_shear_preset(const std::string& preset, ShearPoint& pt) {
+  apply_shear_numerics(preset, pt.shear);
   if (preset == "paper") {
     pt.n = 2500;
     pt.strain = 10.0;

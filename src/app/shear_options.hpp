@@ -15,6 +15,12 @@ void add_shear_options(Cli& cli, ShearPoint& pt);
 // Sets the preset defaults on `pt` (what add_shear_options registers).
 void apply_shear_preset(const std::string& preset, ShearPoint& pt);
 
+// The time step and NLGS tolerance of a preset, taken from the work-precision
+// Pareto front (bench/results/work_precision_*, README "Work-precision"):
+// quick dt*gd = 1e-3, tol 1e-3; paper dt*gd = 5e-4, tol 1e-3. Shared by the
+// single runs and the density sweeps so both use one choice.
+void apply_shear_numerics(const std::string& preset, ShearParams& shear);
+
 // --checkpoint FILE, --checkpoint-every SECONDS, --stop-after STRAIN.
 void add_run_control_options(Cli& cli, RunControl& ctl);
 

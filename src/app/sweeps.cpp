@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "app/shear_options.hpp"
 #include "core/error.hpp"
 
 namespace cdrheo::app {
@@ -10,6 +11,7 @@ void apply_sweep_preset(const std::string& preset, SweepSettings& s) {
   s.base.snapshots = 4;
   s.base.energy = false;  // the sweeps need stresses and T, not the energy ledger
   s.base.sample_every = 10;
+  apply_shear_numerics(preset, s.base.shear);
   if (preset == "paper") {
     s.base.n = 2500;
     s.base.strain = 10.0;
