@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Runs every figure driver that exists with one preset, two at a time (the
-# drivers are single-threaded), into out/<figure>/, and lists the PNGs.
+# Runs every figure driver that exists with one preset into out/<figure>/,
+# and lists the PNGs. First every cached sweep point of the preset in one
+# pool over all cores (cache_points, costliest first), then the drivers two
+# at a time (they read those points; the single runs are single-threaded).
 # Usage: paper_scripts/run_figures.sh BUILD_DIR PRESET
 set -euo pipefail
 build=${1:?build dir}
 preset=${2:-quick}
 jobs=${JOBS:-2}
 top=$(cd "$(dirname "$0")/.." && pwd)
+build=$(cd "$build" && pwd)
+cd "$top"  # the drivers' default cache folder, out/cache, is relative to here
 mapfile -t drivers < <(find "$build" -maxdepth 1 -type f -executable -name 'fig[0-9][0-9]_*' | sort)
 if [ ${#drivers[@]} -eq 0 ]; then echo "run_figures: no figure drivers in $build" >&2; exit 1; fi
 # Cores are shared out among the drivers that run at once (spinning solver
@@ -14,6 +18,7 @@ if [ ${#drivers[@]} -eq 0 ]; then echo "run_figures: no figure drivers in $build
 threads=$(( $(nproc) / jobs )); [ "$threads" -ge 1 ] || threads=1
 start=$(date +%s)
 status=0
+"$build/cache_points" --preset "$preset" --threads "$(nproc)" || status=$?
 printf '%s\n' "${drivers[@]}" | xargs -P "$jobs" -I{} sh -c \
   'name=$(basename "$1"); "$1" --preset "$2" --out "$3/out/$name" --threads "$4" --quiet || { echo "run_figures: $name failed" >&2; exit 255; }' \
   _ {} "$preset" "$top" "$threads" || status=$?

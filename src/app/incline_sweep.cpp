@@ -206,6 +206,24 @@ std::vector<InclinePoint> angle_sweep(const InclineSweepSettings& s, bool fricti
   return pts;
 }
 
+bool run_or_load_incline_point(const InclinePoint& pt, const std::string& cache_dir, bool quiet,
+                               InclineSweepPoint& out) {
+  const std::string key = incline_point_key(pt);
+  const std::string path = cache_file(cache_dir, key);
+  InclineResult r;
+  const bool cached = load_or_compute(
+      path, key, [&] { out = load_summary(path); },
+      [&] {
+        char name[64];
+        std::snprintf(name, sizeof name, "theta=%g mu=%g H=%g", pt.incline.theta_deg, pt.incline.mu, pt.pile.H_D);
+        r = run_incline_point(pt, name, quiet);
+        out = summary_of(r);
+      },
+      [&] { save_result(path, r); }, quiet);
+  out.cache_file = path;
+  return cached;
+}
+
 InclineSweepOutcome run_incline_points(const std::vector<InclinePoint>& points, const InclineSweepSettings& s,
                                        const std::string& label) {
   InclineSweepOutcome o;
@@ -216,21 +234,8 @@ InclineSweepOutcome run_incline_points(const std::vector<InclinePoint>& points, 
   const auto failed = parallel_points(
       points.size(), s.threads,
       [&](std::size_t k) {
-        const InclinePoint& pt = points[k];
-        const std::string key = incline_point_key(pt);
-        const std::string path = cache_file(s.cache_dir, key);
-        InclineResult r;
-        was_cached[k] = load_or_compute(
-            path, key, [&] { o.points[k] = load_summary(path); },
-            [&] {
-              char name[64];
-              std::snprintf(name, sizeof name, "theta=%g mu=%g H=%g", pt.incline.theta_deg, pt.incline.mu,
-                            pt.pile.H_D);
-              r = run_incline_point(pt, name, s.quiet || workers > 1);
-              o.points[k] = summary_of(r);
-            },
-            [&] { save_result(path, r); });
-        o.points[k].cache_file = path;
+        // Per-point progress lines would interleave between threads.
+        was_cached[k] = run_or_load_incline_point(points[k], s.cache_dir, s.quiet || workers > 1, o.points[k]);
       },
       [&](std::size_t k, const std::string& failure) {
         if (s.quiet) return;

@@ -86,6 +86,11 @@ struct InclineSweepOutcome {
   double highest_steady_deg() const;
 };
 
+// Runs or reuses one point (what a cluster job or cache_points does);
+// returns true if it was read from the cache.
+bool run_or_load_incline_point(const InclinePoint& pt, const std::string& cache_dir, bool quiet,
+                               InclineSweepPoint& out);
+
 // The angle sweep of one friction, run in parallel with its cache.
 InclineSweepOutcome run_incline_sweep(const InclineSweepSettings& s, bool frictional);
 

@@ -4,6 +4,12 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include "core/error.hpp"
 #include "io/h5file.hpp"
 
@@ -40,8 +46,40 @@ bool cache_key_matches(const std::string& path, const std::string& key) {
   }
 }
 
+namespace {
+
+// Exclusive advisory lock on one file for the lifetime of the object; the
+// kernel drops it if the process dies, so a killed run leaves no stale lock.
+class FileLock {
+ public:
+  FileLock(const std::string& path, bool quiet) {
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw Error("cannot open the lock file '" + path + "': " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+    if (!quiet) std::fprintf(stderr, "waiting for '%s': another process is computing this point\n", path.c_str());
+    while (::flock(fd_, LOCK_EX) != 0)
+      if (errno != EINTR) {
+        ::close(fd_);
+        throw Error("cannot lock '" + path + "': " + std::strerror(errno));
+      }
+  }
+  ~FileLock() { ::close(fd_); }  // closing the descriptor releases the lock
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
+
 bool load_or_compute(const std::string& path, const std::string& key, const std::function<void()>& load,
-                          const std::function<void()>& compute, const std::function<void()>& save) {
+                     const std::function<void()>& compute, const std::function<void()>& save, bool quiet) {
+  {
+    std::lock_guard<std::mutex> lock(h5_mutex());
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  }
+  const FileLock point_lock(path + ".lock", quiet);
   {
     std::lock_guard<std::mutex> lock(h5_mutex());
     if (cache_key_matches(path, key)) {
@@ -52,11 +90,9 @@ bool load_or_compute(const std::string& path, const std::string& key, const std:
         std::fprintf(stderr, "warning: ignoring unreadable cache file: %s\n", e.what());
       }
     }
-    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   }
   compute();
   std::lock_guard<std::mutex> lock(h5_mutex());
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   save();
   return false;
 }

@@ -29,7 +29,11 @@ bool cache_key_matches(const std::string& path, const std::string& key);
 // lock); else runs compute() (without the lock; the cache folder is created
 // first) and save() (under the lock). A file whose key matches but whose
 // contents do not read is recomputed. Returns true if it was read back.
+// The whole call holds an exclusive lock on <path>.lock (flock), so two
+// processes that need the same point (two drivers run at once, cluster
+// jobs) compute it once: the second waits, says so unless `quiet`, and
+// then reads the first one's file.
 bool load_or_compute(const std::string& path, const std::string& key, const std::function<void()>& load,
-                     const std::function<void()>& compute, const std::function<void()>& save);
+                     const std::function<void()>& compute, const std::function<void()>& save, bool quiet = true);
 
 }  // namespace cdrheo::app

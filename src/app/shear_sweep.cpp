@@ -23,7 +23,7 @@ bool run_or_load_point(const ShearPoint& pt, const std::string& cache_dir, bool 
         ctl.checkpoint = path + ".ckpt";
         out = run_shear_point(pt, label, quiet, ctl);
       },
-      [&] { save_point(path, out); });
+      [&] { save_point(path, out); }, quiet);
 }
 
 SweepOutcome run_sweep(const std::vector<ShearPoint>& points, const SweepOptions& opt) {

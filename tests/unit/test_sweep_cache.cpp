@@ -3,10 +3,14 @@
 // twice give identical bytes (no timestamps, deterministic run).
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
+#include "app/point_cache.hpp"
 #include "app/shear_store.hpp"
 #include "app/shear_sweep.hpp"
 
@@ -122,4 +126,39 @@ TEST(SweepCache, ParallelSweepEqualsSerial) {
   EXPECT_EQ(s2.computed, 3);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// Two callers that need the same point (two drivers run at once) compute it
+// once: the second waits on the point's lock file, then reads the first one's
+// result. (flock locks belong to open file descriptions, so two threads with
+// their own descriptors exclude each other exactly as two processes do.)
+TEST(SweepCache, SecondCallerWaitsForTheFirstInsteadOfComputingAgain) {
+  const fs::path dir = fresh_dir("lock");
+  const std::string path = (dir / "point.h5").string(), key = "test point v1";
+  std::atomic<int> computes{0}, loads{0};
+  std::atomic<bool> computing{false};
+  auto call = [&] {
+    return app::load_or_compute(
+        path, key, [&] { ++loads; },
+        [&] {
+          ++computes;
+          computing = true;
+          std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        },
+        [&] {
+          io::H5Writer h5(path);
+          h5.attr("/", "cache_key", key);
+          h5.commit();
+        });
+  };
+  bool first_cached = true;
+  std::thread first([&] { first_cached = call(); });
+  while (!computing) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const bool second_cached = call();  // starts while the first is still computing
+  first.join();
+  EXPECT_FALSE(first_cached);
+  EXPECT_TRUE(second_cached);
+  EXPECT_EQ(computes.load(), 1);
+  EXPECT_EQ(loads.load(), 1);
+  fs::remove_all(dir);
 }

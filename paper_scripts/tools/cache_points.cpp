@@ -1,0 +1,99 @@
+// Computes every cached point of a preset in one pool over all cores: the
+// shear density sweeps (mu = 0 and 0.4) and the incline angle sweeps that
+// figures 1, 3, 6, 7, 9, 10, 12, 13 and 14 read, costliest first (incline,
+// then the densest shear points) so that no core idles at the end.
+// `make figures` calls it before the drivers, which then only read the
+// cache: without it, two drivers run side by side would each work through
+// their sweeps on one core, and the shared points would make one wait for
+// the other (the cache's file locks keep them from computing a point twice).
+//   cache_points --preset paper --threads 2
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/cli.hpp"
+#include "app/cross_geometry.hpp"
+#include "app/parallel_points.hpp"
+#include "app/progress.hpp"
+#include "core/error.hpp"
+
+using namespace cdrheo;
+
+namespace {
+
+struct Job {
+  bool incline = false;
+  app::ShearPoint shear;
+  app::InclinePoint slope;
+  std::string name;
+};
+
+std::vector<Job> jobs_costliest_first(const app::CrossGeometrySettings& s) {
+  std::vector<Job> jobs;
+  char name[96];
+  for (bool frictional : {true, false})
+    for (const auto& p : app::angle_sweep(s.incline, frictional)) {
+      std::snprintf(name, sizeof name, "incline theta=%g mu=%g H=%g", p.incline.theta_deg, p.incline.mu, p.pile.H_D);
+      jobs.push_back({true, {}, p, name});
+    }
+  for (bool frictional : {true, false}) {
+    auto pts = app::density_sweep(s.shear, frictional);
+    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.nu > b.nu; });
+    for (const auto& p : pts) {
+      std::snprintf(name, sizeof name, "shear nu=%.3f mu=%.2f N=%zu", p.nu, p.shear.mu, p.n);
+      jobs.push_back({false, p, {}, name});
+    }
+  }
+  return jobs;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return app::run_main("cache_points", argc, argv, [](app::Cli& cli) {
+    auto& common = cli.common();
+    app::CrossGeometrySettings s;
+    s.frictional = true;
+    app::add_cross_geometry_options(cli, s);
+    cli.parse();
+    app::finish_cross_geometry_options(common, s);
+    const std::vector<Job> jobs = jobs_costliest_first(s);
+    std::vector<char> cached(jobs.size(), 0);
+    std::vector<double> seconds(jobs.size(), 0.0);
+    const auto start = std::chrono::steady_clock::now();
+    std::size_t done = 0, computed = 0;
+    const auto failed = app::parallel_points(
+        jobs.size(), s.incline.threads,
+        [&](std::size_t k) {
+          const auto t0 = std::chrono::steady_clock::now();
+          // Each point is silent (lines from two threads would interleave); one line per finished point.
+          if (jobs[k].incline) {
+            app::InclineSweepPoint r;
+            cached[k] = app::run_or_load_incline_point(jobs[k].slope, s.incline.cache_dir, true, r);
+          } else {
+            app::ShearPointResult r;
+            cached[k] = app::run_or_load_point(jobs[k].shear, s.shear.cache_dir, true, r);
+          }
+          seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        },
+        [&](std::size_t k, const std::string& failure) {
+          ++done;
+          if (failure.empty() && !cached[k]) ++computed;
+          if (common.quiet) return;
+          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          std::fprintf(stderr, "[cache_points] %zu/%zu %s: %s%s\n", done, jobs.size(), jobs[k].name.c_str(),
+                       !failure.empty() ? ("cannot run (the figure will say so): " + failure).c_str()
+                       : cached[k]      ? "from cache"
+                                        : ("computed in " + std::to_string(static_cast<long>(seconds[k])) + " s").c_str(),
+                       app::eta_suffix(elapsed, done, jobs.size()).c_str());
+        });
+    // A point that cannot run (a density that jams) is the figures' business: they report it.
+    const auto n_failed = std::count_if(failed.begin(), failed.end(), [](const auto& f) { return !f.empty(); });
+    std::fprintf(stderr, "cache_points (%s preset): %zu points, %zu computed, %zu from cache, %ld cannot run, %.0f s\n",
+                 common.preset.c_str(), jobs.size(), computed, jobs.size() - computed - n_failed, static_cast<long>(n_failed),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return 0;
+  });
+}
