@@ -104,3 +104,9 @@ if(CDRHEO_BASH)
   add_test(NAME cli_help COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/cli/check_help.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(cli_help PROPERTIES LABELS cli TIMEOUT 120)
 endif()
+# The cache key (simulation version) leaves out only code that cannot affect a point.
+if(CDRHEO_BASH)
+  add_test(NAME analysis_sources
+           COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/sources/check_analysis_sources.sh ${CMAKE_SOURCE_DIR})
+  set_tests_properties(analysis_sources PROPERTIES LABELS unit TIMEOUT 60)
+endif()

@@ -17,6 +17,7 @@
 #include "app/cross_geometry.hpp"
 #include "app/parallel_points.hpp"
 #include "app/progress.hpp"
+#include "core/cpu_clock.hpp"
 #include "core/error.hpp"
 
 using namespace cdrheo;
@@ -61,13 +62,15 @@ int main(int argc, char** argv) {
     app::finish_cross_geometry_options(common, s);
     const std::vector<Job> jobs = jobs_costliest_first(s);
     std::vector<char> cached(jobs.size(), 0);
-    std::vector<double> seconds(jobs.size(), 0.0);
+    std::vector<double> seconds(jobs.size(), 0.0), cpu(jobs.size(), 0.0);
     const auto start = std::chrono::steady_clock::now();
     std::size_t done = 0, computed = 0;
+    double cpu_total = 0;
     const auto failed = app::parallel_points(
         jobs.size(), s.incline.threads,
         [&](std::size_t k) {
           const auto t0 = std::chrono::steady_clock::now();
+          const double c0 = thread_cpu_seconds();  // a sweep point runs its solver on this thread alone
           // Each point is silent (lines from two threads would interleave); one line per finished point.
           if (jobs[k].incline) {
             app::InclineSweepPoint r;
@@ -77,23 +80,31 @@ int main(int argc, char** argv) {
             cached[k] = app::run_or_load_point(jobs[k].shear, s.shear.cache_dir, true, r);
           }
           seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          cpu[k] = thread_cpu_seconds() - c0;
         },
         [&](std::size_t k, const std::string& failure) {
           ++done;
-          if (failure.empty() && !cached[k]) ++computed;
+          if (failure.empty() && !cached[k]) {
+            ++computed;
+            cpu_total += cpu[k];
+          }
           if (common.quiet) return;
           const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           std::fprintf(stderr, "[cache_points] %zu/%zu %s: %s%s\n", done, jobs.size(), jobs[k].name.c_str(),
                        !failure.empty() ? ("cannot run (the figure will say so): " + failure).c_str()
                        : cached[k]      ? "from cache"
-                                        : ("computed in " + std::to_string(static_cast<long>(seconds[k])) + " s").c_str(),
+                                        : ("computed in " + std::to_string(static_cast<long>(seconds[k])) + " s wall, " +
+                                           std::to_string(static_cast<long>(cpu[k])) + " s CPU")
+                                              .c_str(),
                        app::eta_suffix(elapsed, done, jobs.size()).c_str());
         });
     // A point that cannot run (a density that jams) is the figures' business: they report it.
     const auto n_failed = std::count_if(failed.begin(), failed.end(), [](const auto& f) { return !f.empty(); });
-    std::fprintf(stderr, "cache_points (%s preset): %zu points, %zu computed, %zu from cache, %ld cannot run, %.0f s\n",
+    std::fprintf(stderr,
+                 "cache_points (%s preset): %zu points, %zu computed, %zu from cache, %ld cannot run; %.0f s wall, "
+                 "%.0f s CPU in the computed points\n",
                  common.preset.c_str(), jobs.size(), computed, jobs.size() - computed - n_failed, static_cast<long>(n_failed),
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), cpu_total);
     return 0;
   });
 }

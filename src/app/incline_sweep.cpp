@@ -29,7 +29,8 @@ FlowStatus status_from_string(const std::string& s, const std::string& file) {
   throw Error("'" + file + "': unknown flow status '" + s + "'");
 }
 
-// Canonical text of every input that changes an incline point, plus the code version.
+// Canonical text of every input that changes an incline point, plus the
+// simulation version (the hash of the sources that compute it).
 std::string incline_point_key(const InclinePoint& pt) {
   char buf[1400];
   const InclineParams& q = pt.incline;
@@ -39,12 +40,12 @@ std::string incline_point_key(const InclinePoint& pt) {
                 "skin=%.17g order=%d; Lx=%.17g H=%.17g fill=%.17g insert=%.17g ke_rest=%.17g max_settle=%.17g; "
                 "seed=%llu settle_dt=%.17g t_max=%.17g t_min=%.17g steady_tol=%.17g accel_tol=%.17g ke_flow=%.17g "
                 "t_avg=%.17g block=%.17g series_dt=%.17g sample_every=%d slab=%.17g margin=%.17g; "
-                "mean_radius=%.17g relative_width=%.17g; code=%s",
+                "mean_radius=%.17g relative_width=%.17g; simulation=%s",
                 q.theta_deg, q.g, q.dt, q.mu, q.tol, q.max_sweeps, q.relax, q.skin, q.contact_order, p.Lx_D, p.H_D,
                 p.nu_fill, p.insert_fraction, p.ke_rest, p.max_settle_time, static_cast<unsigned long long>(pt.seed),
                 pt.settle_dt, pt.t_max, pt.t_min, pt.steady_tol, pt.accel_tol, pt.ke_flow, pt.t_avg, pt.block_time,
                 pt.series_dt, pt.sample_every, pt.slab_D, pt.bulk_margin_D, pt.material.mean_radius,
-                pt.material.relative_width, io::code_version().c_str());
+                pt.material.relative_width, io::simulation_version().c_str());
   return buf;
 }
 

@@ -92,10 +92,10 @@ std::string point_key(const ShearPoint& pt) {
   std::snprintf(buf, sizeof buf,
                 "cdrheo-shear-point v3; N=%zu nu=%.17g strain=%.17g avg_from=%.17g sample_every=%d seed=%llu "
                 "energy=%d snapshots=%d gamma_dot=%.17g dstrain=%.17g mu=%.17g tol=%.17g max_sweeps=%d relax=%.17g skin=%.17g "
-                "mean_radius=%.17g relative_width=%.17g; code=%s",
+                "mean_radius=%.17g relative_width=%.17g; simulation=%s",
                 pt.n, pt.nu, pt.strain, pt.avg_from, pt.sample_every, static_cast<unsigned long long>(pt.seed),
                 pt.energy ? 1 : 0, pt.snapshots, s.gamma_dot, s.dstrain, s.mu, s.tol, s.max_sweeps, s.relax, s.skin,
-                pt.material.mean_radius, pt.material.relative_width, io::code_version().c_str());
+                pt.material.mean_radius, pt.material.relative_width, io::simulation_version().c_str());
   return buf;
 }
 

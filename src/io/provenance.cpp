@@ -5,10 +5,12 @@
 namespace cdrheo::io {
 
 std::string code_version() { return build::code_version; }
+std::string simulation_version() { return build::simulation_version; }
 
 void write_provenance(H5Writer& h5, const Provenance& p) {
   h5.attr("/", "program", p.program);
   h5.attr("/", "code_version", std::string(build::code_version));
+  h5.attr("/", "simulation_version", std::string(build::simulation_version));
   h5.attr("/", "compiler", std::string(build::compiler));
   h5.attr("/", "flags", std::string(build::flags));
   h5.attr("/", "preset", p.preset);

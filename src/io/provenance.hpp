@@ -24,4 +24,9 @@ std::vector<std::string> provenance_lines(const Provenance& p);
 // Code version of this build.
 std::string code_version();
 
+// Hash of the sources that compute a state point, the compiler and flags
+// (paper_scripts/version.cmake): the key of cached sweep points, unchanged
+// by edits to analysis code, drivers, scripts or docs.
+std::string simulation_version();
+
 }  // namespace cdrheo::io
