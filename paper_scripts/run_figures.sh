@@ -19,9 +19,16 @@ threads=$(( $(nproc) / jobs )); [ "$threads" -ge 1 ] || threads=1
 start=$(date +%s)
 status=0
 "$build/cache_points" --preset "$preset" --threads "$(nproc)" || status=$?
-printf '%s\n' "${drivers[@]}" | xargs -P "$jobs" -I{} sh -c \
-  'name=$(basename "$1"); "$1" --preset "$2" --out "$3/out/$name" --threads "$4" --quiet || { echo "run_figures: $name failed" >&2; exit 255; }' \
-  _ {} "$preset" "$top" "$threads" || status=$?
+# A driver that fails leaves out/<name>/last_run_failed.txt with its error,
+# so the report does not show the previous run's figure as if it were new.
+printf '%s\n' "${drivers[@]}" | xargs -P "$jobs" -I{} bash -c '
+  name=$(basename "$1"); dir="$3/out/$name"; mkdir -p "$dir"; err=$(mktemp)
+  if "$1" --preset "$2" --out "$dir" --threads "$4" --quiet 2> "$err"; then
+    cat "$err" >&2; rm -f "$err" "$dir/last_run_failed.txt"
+  else
+    cat "$err" >&2; grep -v "^\s*$" "$err" | tail -n 3 > "$dir/last_run_failed.txt"; rm -f "$err"
+    echo "run_figures: $name failed" >&2; exit 1  # not 255: xargs would stop starting the others
+  fi' _ {} "$preset" "$top" "$threads" || status=$?
 echo "figures ($preset preset) done in $(( $(date +%s) - start )) s:"
 for d in "${drivers[@]}"; do n=$(basename "$d"); ls "$top/out/$n/$n.png" 2>/dev/null || echo "  missing: $n.png"; done
 # The report shows what exists, also after a failure (missing figures: "not run").

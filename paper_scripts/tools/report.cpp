@@ -27,8 +27,10 @@ int main(int argc, char** argv) {
     cli.parse();
     const auto r = cdrheo::report::write_report({outputs, golden, catalog, bench, figures, out, replot});
     if (!quiet)
-      std::printf("report: %s/index.html: %zu of %zu figures run (%zu output folders), golden %zu pass %zu fail, %zu images\n",
-                  out.c_str(), r.figures - r.not_run, r.figures, r.runs, r.golden_pass, r.golden_fail, r.images);
+      std::printf("report: %s/index.html: %zu of %zu figures run (%zu output folders), golden %zu pass %zu fail, "
+                  "%zu last runs failed, %zu images\n",
+                  out.c_str(), r.figures - r.not_run, r.figures, r.runs, r.golden_pass, r.golden_fail, r.failed_runs,
+                  r.images);
     return 0;
   });
 }

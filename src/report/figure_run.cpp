@@ -36,6 +36,11 @@ std::vector<fs::path> files_with(const fs::path& dir, const std::string& ext, co
 
 GoldenStatus golden_status(const FigureRun& run, const fs::path& golden_dir) {
   GoldenStatus g;
+  if (run.last_failure) {  // the candidate, if any, is an earlier run's
+    g.state = GoldenStatus::State::not_compared;
+    g.note = "the last run failed";
+    return g;
+  }
   const fs::path candidate = run.dir / "golden_candidate.golden";
   const fs::path reference = golden_dir / (run.program + ".golden");
   if (!fs::exists(candidate)) {
@@ -87,7 +92,7 @@ std::vector<fs::path> find_figure_folders(const fs::path& out_root) {
   if (!fs::is_directory(out_root, ec)) return out;
   for (const auto& e : fs::directory_iterator(out_root)) {
     if (!e.is_directory() || figure_number(e.path().filename().string()) == 0) continue;
-    bool has_output = fs::exists(e.path() / "timing.txt");
+    bool has_output = fs::exists(e.path() / "timing.txt") || fs::exists(e.path() / kLastRunFailedFile);
     for (const auto& f : fs::directory_iterator(e.path()))
       if (f.path().extension() == ".h5") has_output = true;
     if (has_output) out.push_back(e.path());
@@ -127,6 +132,12 @@ FigureRun read_figure_run(const fs::path& dir, const fs::path& golden_dir) {
   run.number = figure_number(run.program);
   run.images = files_with(dir, ".png", run.program);
   run.pdfs = files_with(dir, ".pdf", run.program);
+  if (std::ifstream f(dir / kLastRunFailedFile); f) {
+    std::string line, all;
+    while (std::getline(f, line))
+      if (!line.empty()) all += (all.empty() ? "" : " ") + line;
+    run.last_failure = all.empty() ? std::string("(no message)") : all;
+  }
   run.golden = golden_status(run, golden_dir);
   return run;
 }

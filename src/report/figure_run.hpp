@@ -34,7 +34,13 @@ struct FigureRun {
   std::optional<H5Summary> summary;
   std::string summary_error;   // set if the HDF5 file could not be read
   GoldenStatus golden;
+  // The driver's last run failed (make figures writes last_run_failed.txt
+  // with its error line): what the folder holds is from an earlier run.
+  std::optional<std::string> last_failure;
 };
+
+// The marker file a failed driver run leaves in its output folder.
+inline constexpr const char* kLastRunFailedFile = "last_run_failed.txt";
 
 // Folders of out_root whose name starts with figNN_ and that hold a
 // timing.txt or an .h5 file, by name.

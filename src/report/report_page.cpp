@@ -169,7 +169,11 @@ void run_block(const FigureRun& run, PageState& p) {
     for (const auto& pdf : img.pdf) s += " <a href=\"" + url(pdf) + "\">" + escape(fs::path(pdf).filename().string()) + "</a>";
     s += "</p>\n";
   }
-  s += "</div><div class=\"text\">\n" + provenance_line(run) + golden_html(run.golden);
+  s += "</div><div class=\"text\">\n";
+  if (run.last_failure)
+    s += "<p class=\"missing\"><b>The last run failed:</b> " + escape(*run.last_failure) +
+         " Whatever is shown here is from an earlier run (see its provenance).</p>\n";
+  s += provenance_line(run) + golden_html(run.golden);
   if (run.golden.state == S::pass) ++p.outcome.golden_pass;
   if (run.golden.state == S::fail || run.golden.state == S::error) ++p.outcome.golden_fail;
   if (!run.summary_error.empty()) s += "<p class=\"missing\">HDF5: " + escape(run.summary_error) + "</p>\n";
@@ -211,7 +215,8 @@ std::string summary_table(const std::vector<PaperFigure>& catalog, const std::ma
     }
     for (const FigureRun* r : it->second)
       s += "<tr><td><a href=\"#fig" + std::to_string(n) + "\">" + std::to_string(n) + "</a></td><td>" + escape(label) +
-           "</td><td><a href=\"#run-" + escape(r->folder) + "\">" + escape(r->folder) + "</a></td><td><span class=\"badge " +
+           "</td><td" + (r->last_failure ? " class=\"missing\"" : "") + "><a href=\"#run-" + escape(r->folder) + "\">" +
+           escape(r->folder) + "</a>" + (r->last_failure ? " (last run failed)" : "") + "</td><td><span class=\"badge " +
            badge_class(r->golden) + "\">" + escape(golden_summary(r->golden)) + "</span></td><td>" + escape(r->preset) +
            "</td><td>" + escape(seconds_text(r->wall_seconds)) + "</td></tr>\n";
   };
@@ -329,6 +334,7 @@ ReportOutcome write_report(const ReportInputs& in) {
   PageState p{in, {}, {}};
   p.outcome.figures = catalog.size();
   p.outcome.runs = runs.size();
+  for (const auto& r : runs) p.outcome.failed_runs += r.last_failure ? 1 : 0;
   std::set<int> in_catalog;
   for (const auto& f : catalog) {
     in_catalog.insert(f.number);
@@ -345,8 +351,9 @@ ReportOutcome write_report(const ReportInputs& in) {
   provenance_section(runs, p);
 
   char head[400];
-  std::snprintf(head, sizeof head, "%zu of %zu figures run; golden: %zu pass, %zu fail", catalog.size() - p.outcome.not_run,
-                catalog.size(), p.outcome.golden_pass, p.outcome.golden_fail);
+  std::snprintf(head, sizeof head, "%zu of %zu figures run; golden: %zu pass, %zu fail; %zu last runs failed",
+                catalog.size() - p.outcome.not_run, catalog.size(), p.outcome.golden_pass, p.outcome.golden_fail,
+                p.outcome.failed_runs);
   std::string page = std::string("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n") +
                      "<title>cdrheo reproduction report</title>\n<style>" + page_css() + "</style></head><body>\n" +
                      "<h1>cdrheo reproduction report</h1>\n<p>Reproduction of G. Lois, A. Lemaître, J. M. Carlson, " +

@@ -27,6 +27,7 @@ struct ReportOutcome {
   std::size_t runs = 0;         // output folders found
   std::size_t not_run = 0;      // catalog figures without output
   std::size_t golden_pass = 0, golden_fail = 0;
+  std::size_t failed_runs = 0;  // folders whose last driver run failed
   std::size_t images = 0;       // <img> elements written
 };
 

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "io/h5file.hpp"
 #include "report/figure_catalog.hpp"
+#include "report/figure_run.hpp"
 #include "report/h5_layout.hpp"
 #include "report/h5_summary.hpp"
 #include "report/html.hpp"
@@ -135,4 +136,27 @@ TEST(ReportLayout, ExpandsBlocksAndReportsMissingItemsAndWrongUnits) {
   EXPECT_FALSE(report::list_layout(p.string(), items).empty());  // fit_mu0 etc. undocumented
   fs::remove(p);
   fs::remove(doc);
+}
+
+// A driver whose last run failed keeps its earlier outputs; the report must
+// say so and must not compare (or count as passing) the stale golden candidate.
+TEST(ReportFigureRun, LastRunFailedMarksTheFolderAndSkipsItsGolden) {
+  const fs::path root = temp_file("failed-run");
+  const fs::path dir = root / "fig05_sample", golden = root / "golden";
+  fs::create_directories(dir);
+  fs::create_directories(golden);
+  std::ofstream(dir / "timing.txt") << "program fig05_sample\npreset quick\nwall_seconds 3\n";
+  const std::string g = "# cdrheo golden file: fig05_sample\n# columns: key value rel_tol abs_tol justification...\n"
+                        "x 1 0 0 exact\n";
+  std::ofstream(dir / "golden_candidate.golden") << g;
+  std::ofstream(golden / "fig05_sample.golden") << g;
+  auto run = report::read_figure_run(dir, golden);
+  EXPECT_FALSE(run.last_failure.has_value());
+  EXPECT_EQ(run.golden.state, report::GoldenStatus::State::pass);
+  std::ofstream(dir / report::kLastRunFailedFile) << "fig05_sample: error: STZ fit failed\n";
+  run = report::read_figure_run(dir, golden);
+  ASSERT_TRUE(run.last_failure.has_value());
+  EXPECT_NE(run.last_failure->find("STZ fit failed"), std::string::npos);
+  EXPECT_EQ(run.golden.state, report::GoldenStatus::State::not_compared);
+  fs::remove_all(root);
 }
