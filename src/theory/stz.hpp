@@ -6,7 +6,9 @@
 // Flow requires zeta s tanh(kappa s) > 1; the limit s* solves
 // zeta s* tanh(kappa s*) = 1 (there f(s*) = 0), and the repose angle is
 // theta* = atan(s*). f is increasing for s > s*, so the branch has a unique
-// inverse s(y) for y >= 0. A, kappa, zeta must be positive and finite.
+// inverse s(y) for y >= 0. A and kappa must be positive and finite, zeta
+// positive and may be +infinity: no yield stress (c = 1/zeta = 0), where
+// f(s) = A sinh(kappa s), s* = 0 (every s > 0 flows) and theta* = 0.
 #include <array>
 #include <vector>
 
@@ -26,13 +28,16 @@ Vec3 stz_rate_grad(const StzParams& p, double s);
 
 // The stability limit s* (zeta s* tanh(kappa s*) = 1), its gradient in
 // (A, kappa, zeta) (A does not enter: first entry 0), and theta* = atan(s*)
-// in radians.
+// in radians. zeta = infinity: s* = 0, gradient 0 (in zeta; in c = 1/zeta
+// it diverges, s* ~ sqrt(c / kappa), so the delta method fails there and
+// fit_stz gives an upper limit instead).
 double stz_yield_ratio(const StzParams& p);
 Vec3 stz_yield_ratio_grad(const StzParams& p);
 double stz_repose_angle(const StzParams& p);
 
 // The inverse on the flowing branch: s >= s* with f(s) = rate, rate >= 0
-// (bracketed Brent root). cdrheo::Error for a negative or non-finite rate.
+// (bracketed Brent root; zeta = infinity: asinh(rate / A) / kappa).
+// cdrheo::Error for a negative or non-finite rate.
 double stz_stress_ratio(const StzParams& p, double rate);
 
 // Distance of a measured point (s +- s_err, y +- y_err) from the curve in
@@ -46,23 +51,52 @@ struct StzData {
   std::vector<double> s, s_err, y, y_err;
 };
 
+// Where the fit lies in the physical region c = 1/zeta >= 0.
+enum class StzFitRegion {
+  interior,  // best c > 0: the three-parameter fit, zeta = 1/c finite
+  boundary,  // unconstrained best c <= 0: the fit at c = 0 (zeta = infinity, no yield stress)
+};
+
 struct StzFit {
-  StzParams p;
+  StzFitRegion region = StzFitRegion::interior;
+  bool at_boundary() const { return region == StzFitRegion::boundary; }
+  StzParams p;            // boundary: zeta = +infinity
   Vec3 err{};             // standard errors from cov
   Mat3 cov{};             // of (A, kappa, zeta), from cov_inv_zeta by the delta method
   // The fit itself runs in (A, kappa, 1/zeta): zeta -> infinity (no yield
   // stress) is then reachable. Covariance (J^T W J)^-1 with the effective
-  // variances, not rescaled by chi2/dof.
+  // variances, not rescaled by chi2/dof. Boundary: the covariance of the
+  // two-parameter fit (A, kappa) at c = 0; c is fixed there, so its row and
+  // column (and zeta's in cov) are zero, and inv_zeta = inv_zeta_err = 0.
   double inv_zeta = 0, inv_zeta_err = 0;
   Mat3 cov_inv_zeta{};
+  // The unconstrained three-parameter fit's c and its error (c may be <= 0:
+  // that is what puts the fit on the boundary); equal to inv_zeta(_err) inside.
+  double inv_zeta_free = 0, inv_zeta_free_err = 0;
+  // One-sided 95% upper limit on c from the profile chi2 (see fit_stz), the
+  // matching lower limit on zeta (1 / it) and upper limits on s* and theta*.
+  double inv_zeta_upper95 = 0, zeta_lower95 = 0, s_star_upper95 = 0, theta_star_upper95 = 0;
   double chi2 = 0;        // sum (y - f(s))^2 / sigma_eff^2 at the solution
-  int dof = 0;            // points - 3
+  int dof = 0;            // points - 3 (boundary: points - 2)
   int outer_iterations = 0;  // effective-variance updates until the parameters stopped moving
   int inner_iterations = 0;  // trust-region steps of the last inner fit
   std::vector<double> sigma_eff;  // per point: sqrt(y_err^2 + (f'(s) s_err)^2)
-  double s_star = 0, s_star_err = 0;          // stability limit and its error (delta method)
-  double theta_star = 0, theta_star_err = 0;  // repose angle [rad] and its error
+  std::vector<double> sigma_eff_free;  // the same for the free fit: the weights of the upper limit
+  // Stability limit and repose angle [rad] with errors (delta method).
+  // Boundary: s* = theta* = 0 with error 0 (see the upper limits above).
+  double s_star = 0, s_star_err = 0;
+  double theta_star = 0, theta_star_err = 0;
 };
+
+// The fit with c = 1/zeta held at a value >= 0, A and kappa free. Without
+// sigma: the effective variances iterated as in fit_stz (at c = 0 the
+// boundary fit). With sigma: those per-point errors held fixed; with the
+// free fit's sigma_eff_free, the chi2 surface of fit_stz's upper limit.
+struct StzProfilePoint {
+  double A = 0, kappa = 0, inv_zeta = 0, chi2 = 0;
+};
+StzProfilePoint profile_stz(const StzData& d, double inv_zeta);
+StzProfilePoint profile_stz(const StzData& d, double inv_zeta, const std::vector<double>& sigma);
 
 // Weighted nonlinear least squares of y = f(s) (GSL gsl_multifit_nlinear,
 // Levenberg-Marquardt trust region, analytic Jacobian).
@@ -78,14 +112,25 @@ struct StzFit {
 // come from the same time series) - the errors are treated as independent.
 //
 // Parameters: (A, kappa, c = 1/zeta), so that c -> 0 (zeta -> infinity, no
-// yield stress) is an ordinary point; c is left free in sign. Start: for
-// kappa on a log grid the model is linear in (A, A c); the best weighted
+// yield stress) is an ordinary point; c is first left free in sign. Start:
+// for kappa on a log grid the model is linear in (A, A c); the best weighted
 // linear solution with A > 0 starts the fit. Settled when no parameter moves
 // by more than 1e-6 of its standard error between effective-variance updates.
+//
+// The physical region is c >= 0. If the free best c is <= 0, the maximum-
+// likelihood fit constrained to c >= 0 lies on the boundary c = 0 (chi2 is
+// locally quadratic in c with its minimum outside the region): the fit is
+// then the two-parameter one, y = A sinh(kappa s), with the same effective
+// variances, region = boundary, zeta = infinity, dof = points - 2.
+// In both cases the one-sided 95% upper limit on c is where the profile
+// chi2(c), with the weights held at the free fit's effective errors
+// (profile_stz with sigma_eff_free), exceeds its minimum over c >= 0 by
+// 2.7055 (= 1.645^2; on the boundary the reference is its value at c = 0),
+// found by bracketing and a Brent root; s* and theta* at that c (with the
+// profile's A, kappa there) are their upper limits. cdrheo::Error if the
+// profile falls below the reference at a bracketing point (a second minimum).
 // cdrheo::Error for fewer than 4 points, non-positive or non-finite data or
-// errors, a fit that does not converge, a singular covariance, or a best
-// 1/zeta <= 0 (no yield stress: the STZ branch with zeta > 0 does not
-// describe the points; the message gives 1/zeta and its error).
+// errors, a fit that does not converge, or a singular covariance.
 StzFit fit_stz(const StzData& d);
 
 // The variance of a function of the parameters with gradient g: g^T cov g.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -23,6 +24,9 @@ const StzParams kHand{2.0, 3.0, 5.0};
 // kappa = 2, zeta = 1 / (0.5 tanh 1) = 2.6260705709987: then
 // zeta s tanh(kappa s) = 1 exactly at s = 0.5, theta* = atan 0.5 = 26.565 deg.
 const StzParams kYieldHalf{1.7, 2.0, 2.6260705709986630};
+
+// No yield stress: zeta = infinity, c = 1/zeta = 0.
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double normal(cdrheo::Rng& rng) {
   const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();  // u1 in (0, 1]
@@ -120,6 +124,32 @@ TEST(Stz, BadInputsAreRejected) {
   EXPECT_THROW(fit_stz(falling), cdrheo::Error);
 }
 
+// zeta = infinity: f = A sinh(kappa s). A = 2, kappa = 3 at s = 0.5:
+// 2 sinh 1.5 = 4.2585589101896, f' = 2 * 3 cosh 1.5 = 14.114457691459.
+// No stability limit: s* = 0, theta* = 0, and the inverse is asinh(y/A)/kappa.
+TEST(Stz, NoYieldStressModelByHand) {
+  const StzParams p{2.0, 3.0, kInf};
+  EXPECT_NEAR(stz_rate(p, 0.5), 4.2585589101896, 1e-12);
+  EXPECT_NEAR(stz_rate_ds(p, 0.5), 14.114457691459, 1e-11);
+  const Vec3 g = stz_rate_grad(p, 0.5);
+  EXPECT_NEAR(g[0], std::sinh(1.5), 1e-14);
+  EXPECT_NEAR(g[1], 2 * 0.5 * std::cosh(1.5), 1e-14);
+  EXPECT_EQ(g[2], 0.0);
+  EXPECT_EQ(stz_yield_ratio(p), 0.0);
+  EXPECT_EQ(stz_repose_angle(p), 0.0);
+  const Vec3 gs = stz_yield_ratio_grad(p);
+  EXPECT_EQ(gs[0], 0.0);
+  EXPECT_EQ(gs[1], 0.0);
+  EXPECT_EQ(gs[2], 0.0);
+  EXPECT_EQ(stz_stress_ratio(p, 0.0), 0.0);  // every s > 0 flows
+  EXPECT_NEAR(stz_stress_ratio(p, 4.2585589101896), 0.5, 1e-13);
+  for (double s : {1e-4, 0.01, 0.3, 2.0, 50.0}) EXPECT_NEAR(stz_stress_ratio(p, stz_rate(p, s)), s, 1e-12 * s);
+  // The finite-zeta branch tends to it: zeta = 1e12 differs by A cosh(kappa s)/(zeta s).
+  EXPECT_NEAR(stz_rate({2.0, 3.0, 1e12}, 0.5), 4.2585589101896 - 2 * std::cosh(1.5) / 0.5e12, 1e-12);
+  EXPECT_NEAR(stz_yield_ratio({2.0, 3.0, 1e12}), 1.0 / std::sqrt(3e12), 1e-12);
+  EXPECT_THROW(stz_rate({2.0, 3.0, -kInf}, 0.5), cdrheo::Error);
+}
+
 // Pulls (fit - truth) / error over many synthetic data sets: each within 3.5
 // standard errors, and their mean square near 1 (the errors are honest); the
 // mean chi2/dof near 1 shows the effective variance accounts for the noise
@@ -139,7 +169,10 @@ TEST(Stz, FitRecoversKnownParametersWithinErrors) {
       pull2 += q * q;
       ++n_pulls;
     }
+    EXPECT_FALSE(f.at_boundary()) << "seed " << seed;  // c = 0.1 is 10+ standard errors from 0
     EXPECT_EQ(f.dof, 9);
+    EXPECT_EQ(f.inv_zeta, f.inv_zeta_free);
+    EXPECT_GT(f.inv_zeta_upper95, f.inv_zeta);
     chi2_per_dof += f.chi2 / f.dof / sets;
     const double s_star = stz_yield_ratio(truth);
     EXPECT_LT(std::abs(f.s_star - s_star), 3.5 * f.s_star_err) << "seed " << seed;
@@ -176,4 +209,96 @@ TEST(EnergyBalance, SteadyTOverPInvertsAlpha) {
   EXPECT_THROW(cdrheo::theory::steady_T_over_p(0.7, 0.4, 0.5, 0.0), cdrheo::Error);
   EXPECT_THROW(cdrheo::theory::steady_T_over_p(0.7, -0.4, 0.5, 2.0), cdrheo::Error);
   EXPECT_THROW(cdrheo::theory::steady_T_over_p(0.7, 0.4, NAN, 2.0), cdrheo::Error);
+}
+
+// Data from a model without yield stress (c = 0): the free best c falls on
+// either side of 0. Where it is <= 0 the fit is the two-parameter one at
+// c = 0, whose A, kappa must scatter about the truth by their errors (their
+// pulls); everywhere the 95% upper limit on c covers the true 0 and sits
+// where the profile chi2 has risen by 2.7055 over the constrained minimum.
+TEST(Stz, NoYieldStressDataGiveTheBoundaryFit) {
+  const StzParams truth{1.5, 6.0, kInf};
+  double pull2 = 0, chi2_per_dof = 0;
+  int n_pulls = 0, boundary = 0;
+  const int sets = 40;
+  for (int seed = 1; seed <= sets; ++seed) {
+    const StzData d = synthetic(truth, 300 + seed, 0.006, 0.01);
+    const StzFit f = fit_stz(d);
+    EXPECT_GE(f.inv_zeta_upper95, 0.0);  // covers the truth c = 0
+    // The limit's chi2 surface (free-fit weights) has risen by 2.7055 from its minimum over c >= 0.
+    const double c_ref = std::max(f.inv_zeta_free, 0.0);
+    const double chi2_ref = profile_stz(d, c_ref, f.sigma_eff_free).chi2;
+    EXPECT_NEAR(profile_stz(d, f.inv_zeta_upper95, f.sigma_eff_free).chi2 - chi2_ref, 2.705543454095404, 1e-5)
+        << "seed " << seed;
+    // It is the first crossing: halfway to it the surface has risen, by less than 2.7055.
+    const double rise = profile_stz(d, (c_ref + f.inv_zeta_upper95) / 2, f.sigma_eff_free).chi2 - chi2_ref;
+    EXPECT_GT(rise, 0.0) << "seed " << seed;
+    EXPECT_LT(rise, 2.705543454095404) << "seed " << seed;
+    EXPECT_NEAR(f.zeta_lower95, 1.0 / f.inv_zeta_upper95, 1e-12 * f.zeta_lower95);
+    EXPECT_GT(f.s_star_upper95, f.s_star);
+    if (!f.at_boundary()) {
+      EXPECT_GT(f.inv_zeta_free, 0.0);
+      continue;
+    }
+    ++boundary;
+    EXPECT_LE(f.inv_zeta_free, 0.0);
+    EXPECT_EQ(f.inv_zeta, 0.0);
+    EXPECT_EQ(f.inv_zeta_err, 0.0);
+    EXPECT_TRUE(std::isinf(f.p.zeta) && f.p.zeta > 0);
+    EXPECT_EQ(f.dof, 10);
+    EXPECT_EQ(f.s_star, 0.0);
+    EXPECT_EQ(f.theta_star, 0.0);
+    // The boundary fit is the (effective-variance) profile at c = 0.
+    const StzProfilePoint at0 = profile_stz(d, 0.0);
+    EXPECT_NEAR(at0.chi2, f.chi2, 1e-9 * (1 + f.chi2));
+    EXPECT_NEAR(at0.A, f.p.A, 1e-6 * f.err[0]);
+    EXPECT_NEAR(at0.kappa, f.p.kappa, 1e-6 * f.err[1]);
+    const double pA = (f.p.A - truth.A) / f.err[0], pk = (f.p.kappa - truth.kappa) / f.err[1];
+    for (double q : {pA, pk}) {
+      EXPECT_LT(std::abs(q), 3.5) << "seed " << seed;
+      pull2 += q * q;
+      ++n_pulls;
+    }
+    chi2_per_dof += f.chi2 / f.dof;
+    // Every s > 0 flows: the fitted inverse reaches s = 0 at rate 0.
+    EXPECT_EQ(stz_stress_ratio(f.p, 0.0), 0.0);
+  }
+  // About half the sets on each side of c = 0.
+  EXPECT_GE(boundary, 10);
+  EXPECT_LE(boundary, 30);
+  EXPECT_GT(pull2 / n_pulls, 0.5);
+  EXPECT_LT(pull2 / n_pulls, 1.6);
+  EXPECT_GT(chi2_per_dof / boundary, 0.6);
+  EXPECT_LT(chi2_per_dof / boundary, 1.4);
+}
+
+// Coverage of the upper limit for a small true c = 0.02 (about 1.2 of its
+// standard errors from 0, so both regions occur): c <= upper limit in
+// about 95% of the sets (measured 386 of 400; binomial: of 60 sets at
+// least 52 with probability > 99%).
+TEST(Stz, UpperLimitOnInverseZetaCovers) {
+  const StzParams truth{1.5, 6.0, 50.0};
+  int covered = 0, boundary = 0;
+  const int sets = 60;
+  for (int seed = 1; seed <= sets; ++seed) {
+    const StzFit f = fit_stz(synthetic(truth, 500 + seed, 0.006, 0.01));
+    covered += 1.0 / truth.zeta <= f.inv_zeta_upper95;
+    boundary += f.at_boundary();
+  }
+  EXPECT_GE(covered, 52);
+  EXPECT_GT(boundary, 0);
+  EXPECT_LT(boundary, sets / 2);
+}
+
+// The profile rejects a negative or non-finite c and bad errors.
+TEST(Stz, ProfileNeedsANonNegativeInverseZeta) {
+  const StzData d = synthetic({1.5, 6.0, 10.0}, 1, 0.002, 0.03);
+  EXPECT_NO_THROW(profile_stz(d, 0.0));
+  EXPECT_THROW(profile_stz(d, -0.01), cdrheo::Error);
+  EXPECT_THROW(profile_stz(d, NAN), cdrheo::Error);
+  EXPECT_THROW(profile_stz(d, 0.0, std::vector<double>(d.s.size() - 1, 0.1)), cdrheo::Error);
+  EXPECT_THROW(profile_stz(d, 0.0, std::vector<double>(d.s.size(), 0.0)), cdrheo::Error);
+  // With the fit's own effective errors held fixed, the profile at the fitted c is the fit.
+  const StzFit f = fit_stz(d);
+  EXPECT_NEAR(profile_stz(d, f.inv_zeta, f.sigma_eff).chi2, f.chi2, 1e-8 * f.chi2);
 }
