@@ -1,7 +1,9 @@
 // Figure 14 (money): sigma/p versus gd/sqrt(T) with the steady STZ relation
 // gd/sqrt(T) = A [sinh(kappa s) - cosh(kappa s)/(zeta s)], s = sigma/p,
 // fitted to the simple-shear points only, separately for mu = 0 and 0.4
-// (src/theory/stz.hpp); the incline points (bulk of steady flows) drawn as
+// (src/theory/stz.hpp), constrained to 1/zeta >= 0: points without a yield
+// stress give the boundary fit A sinh(kappa s) (zeta = inf, theta* = 0) with
+// 95% limits on 1/zeta and theta*; the incline points (bulk of steady flows) drawn as
 // predictions, with their distance from the curve in error bars and the
 // predicted repose angle against the incline's steady range. Also the
 // energy-balance closure: T/p predicted with alpha(nu) of figure 13 (second plot).

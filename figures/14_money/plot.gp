@@ -4,38 +4,50 @@
 # closure, predicted versus measured.
 # stz_incline_<mu>.dat: 1 theta, 4/5 sigma/p, 6/7 gd/sqrt(T), 8 residual.
 # incline_summary_<mu>.dat: 3 RMS residual, 4 lowest steady angle, 5 highest
-# stopped angle below it, 6/7 predicted repose angle.
+# stopped angle below it, 6/7 predicted repose angle, 8 its 95% upper limit,
+# 9 1 if the shear fit is on the boundary (no yield stress, theta* = 0).
 # stz_shear_<mu>.dat: 1 nu, 2/3 sigma/p, 4/5 gd/sqrt(T), 9/10 T/p (row by row),
 # 11/12 T/p from the energy balance (ratio-of-means inputs, fitted alpha(nu)),
 # 13/14 T/p from the full theory (STZ f), 16/17 <T>/<p>.
 # fit_<mu>.dat: 2-7 A kappa zeta with errors, 8 chi2, 9 dof, 12/13 theta* [deg],
 # 17/18 balance vs <T>/<p>, 19/20 theory vs <T>/<p>, 26/27 theory vs row-by-row
-# T/p (geometric-mean ratio, RMS pull). curve_<mu>.dat: 1 sigma/p, 2 gd/sqrt(T).
+# T/p (geometric-mean ratio, RMS pull), 28 1 if on the boundary 1/zeta = 0
+# (zeta = inf, no yield stress), 31 95% upper limit on 1/zeta, 34 on theta* [deg].
+# curve_<mu>.dat: 1 sigma/p, 2 gd/sqrt(T).
 # Called by the driver: gnuplot -e "datadir='...'; outstem='...'" plot.gp
 # The frictional tag (mu0.4 unless --mu-frictional changed it).
 ft = system("ls '".datadir."' | sed -n 's/^fit_\\(mu.*\\)[.]dat$/\\1/p' | grep -v '^mu0$' | head -1")
 s0 = datadir.'/stz_shear_mu0.dat'; s4 = datadir.'/stz_shear_'.ft.'.dat'
 c0 = datadir.'/curve_mu0.dat'; c4 = datadir.'/curve_'.ft.'.dat'
 i0 = datadir.'/stz_incline_mu0.dat'; i4 = datadir.'/stz_incline_'.ft.'.dat'
-array P0[27]; array P4[27]; array Q0[7]; array Q4[7]
-do for [i=1:27] {
+# A column without a finite value (a correlation with zeta on the boundary)
+# leaves T_mean undefined: NaN then.
+array P0[34]; array P4[34]; array Q0[9]; array Q4[9]
+do for [i=1:34] {
   stats datadir.'/fit_mu0.dat' using i nooutput name 'T'
-  P0[i] = T_mean
+  P0[i] = (exists('T_mean') ? T_mean : NaN)
   stats datadir.'/fit_'.ft.'.dat' using i nooutput name 'T'
-  P4[i] = T_mean
+  P4[i] = (exists('T_mean') ? T_mean : NaN)
 }
-do for [i=1:7] {
+do for [i=1:9] {
   stats datadir.'/incline_summary_mu0.dat' using i nooutput name 'T'
-  Q0[i] = T_mean
+  Q0[i] = (exists('T_mean') ? T_mean : NaN)
   stats datadir.'/incline_summary_'.ft.'.dat' using i nooutput name 'T'
-  Q4[i] = T_mean
+  Q4[i] = (exists('T_mean') ? T_mean : NaN)
 }
 fmtinc = 'incline, %s (predictions): RMS residual %.2g error bars; θ* %.1f° vs flow from %g° (stopped at %g°)'
-I0 = sprintf(fmtinc, 'μ = 0', Q0[3], Q0[6], Q0[4], Q0[5])
-I4 = sprintf(fmtinc, 'μ = '.ft[3:], Q4[3], Q4[6], Q4[4], Q4[5])
+fmtincb = 'incline, %s (predictions): RMS residual %.2g error bars; θ* = 0 (≤ %.1f°) vs flow from %g° (stopped at %g°)'
+incline(mu, Q3, Q4_, Q5, Q6, Q8, Q9) = Q9 > 0.5 ? sprintf(fmtincb, mu, Q3, Q8, Q4_, Q5) : sprintf(fmtinc, mu, Q3, Q6, Q4_, Q5)
+I0 = incline('μ = 0', Q0[3], Q0[4], Q0[5], Q0[6], Q0[8], Q0[9])
+I4 = incline('μ = '.ft[3:], Q4[3], Q4[4], Q4[5], Q4[6], Q4[8], Q4[9])
+# Inside the region: the three parameters; on the boundary 1/zeta = 0 the
+# two fitted ones and the 95% limits on 1/zeta and theta*.
 fmtfit = 'A = %.3g(%.2g), κ = %.3g(%.2g), ζ = %.3g(%.2g), χ²/dof = %.1f/%d, θ* = %.1f(%.1f)°'
-L0 = sprintf(fmtfit, P0[2], P0[3], P0[4], P0[5], P0[6], P0[7], P0[8], P0[9], P0[12], P0[13])
-L4 = sprintf(fmtfit, P4[2], P4[3], P4[4], P4[5], P4[6], P4[7], P4[8], P4[9], P4[12], P4[13])
+fmtfitb = 'A = %.3g(%.2g), κ = %.3g(%.2g), ζ = ∞ (1/ζ ≤ %.2g at 95%%), χ²/dof = %.1f/%d, θ* = 0 (≤ %.1f°)'
+L0 = P0[28] > 0.5 ? sprintf(fmtfitb, P0[2], P0[3], P0[4], P0[5], P0[31], P0[8], P0[9], P0[34]) \
+                  : sprintf(fmtfit, P0[2], P0[3], P0[4], P0[5], P0[6], P0[7], P0[8], P0[9], P0[12], P0[13])
+L4 = P4[28] > 0.5 ? sprintf(fmtfitb, P4[2], P4[3], P4[4], P4[5], P4[31], P4[8], P4[9], P4[34]) \
+                  : sprintf(fmtfit, P4[2], P4[3], P4[4], P4[5], P4[6], P4[7], P4[8], P4[9], P4[12], P4[13])
 blue = '#1f4e9c'; red = '#b2182b'
 do for [fmt in 'png pdf'] {
   if (fmt eq 'png') { set terminal pngcairo size 1000,700 font 'Sans,12' } else { set terminal pdfcairo size 6.5in,4.6in font 'Sans,10' }

@@ -22,6 +22,12 @@ double ln_alpha_variance(const theory::ExponentialFit& f, double nu) {
   return sq(f.a_err / f.a) + sq(nu * f.b_err) + 2 * nu * f.cov_ln_a_b;
 }
 
+// Correlation of fit parameters i, j of (A, kappa, zeta); NaN where one is
+// fixed (zeta on the boundary, error 0).
+double correlation(const theory::StzFit& f, int i, int j) {
+  return f.err[i] > 0 && f.err[j] > 0 ? f.cov[i][j] / (f.err[i] * f.err[j]) : std::nan("");
+}
+
 // ln(pred/meas) / its error over the points where the prediction exists.
 StzShearAnalysis::Comparison compare(const std::vector<double>& pred, const std::vector<double>& var_ln_pred,
                                      const std::vector<double>& meas, const std::vector<double>& meas_err) {
@@ -115,15 +121,18 @@ void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnal
   const theory::StzFit& f = a.fit;
   h5.attr(g, "model", "gd/sqrt(T) = A [sinh(kappa s) - cosh(kappa s)/(zeta s)], s = sigma/p; simple-shear points only");
   h5.attr(g, "method",
-          "GSL multifit_nlinear (LM trust region), weights 1/(y_err^2 + (f'(s) s_err)^2) iterated to convergence");
+          "GSL multifit_nlinear (LM trust region) in (A, kappa, 1/zeta), weights 1/(y_err^2 + (f'(s) s_err)^2) iterated "
+          "to convergence; if the best 1/zeta <= 0, the fit constrained to 1/zeta >= 0 is the 2-parameter one at "
+          "1/zeta = 0 (A sinh(kappa s)); 95% upper limit on 1/zeta where the profile chi2 rises by 2.71");
   h5.attr(g, "mu", a.mu);
+  h5.attr(g, "at_boundary", f.at_boundary() ? 1 : 0);
   const char* names[3] = {"A", "kappa", "zeta"};
   const double values[3] = {f.p.A, f.p.kappa, f.p.zeta};
   for (int i = 0; i < 3; ++i) {
     h5.attr(g, names[i], values[i]);
     h5.attr(g, std::string(names[i]) + "_err", f.err[i]);
     for (int j = i + 1; j < 3; ++j)
-      h5.attr(g, std::string("corr_") + names[i] + "_" + names[j], f.cov[i][j] / (f.err[i] * f.err[j]));
+      h5.attr(g, std::string("corr_") + names[i] + "_" + names[j], correlation(f, i, j));
   }
   std::vector<double> cov;
   for (const auto& row : f.cov) cov.insert(cov.end(), row.begin(), row.end());
@@ -138,6 +147,12 @@ void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnal
   h5.attr(g, "repose_angle_deg_err", f.theta_star_err * kDegree);
   h5.attr(g, "inv_zeta", f.inv_zeta);
   h5.attr(g, "inv_zeta_err", f.inv_zeta_err);
+  h5.attr(g, "inv_zeta_free", f.inv_zeta_free);
+  h5.attr(g, "inv_zeta_free_err", f.inv_zeta_free_err);
+  h5.attr(g, "inv_zeta_upper95", f.inv_zeta_upper95);
+  h5.attr(g, "zeta_lower95", f.zeta_lower95);
+  h5.attr(g, "s_star_upper95", f.s_star_upper95);
+  h5.attr(g, "repose_angle_deg_upper95", f.theta_star_upper95 * kDegree);
   h5.attr(g, "reference_rate", kReferenceRate);
   h5.attr(g, "sigma_over_p_at_reference_rate", a.s_at_reference);
   h5.attr(g, "sigma_over_p_at_reference_rate_err", a.s_at_reference_err);
@@ -181,12 +196,14 @@ void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnal
 
 void write_stz_tables(const FigureOutput& out, const std::string& tag, const StzShearAnalysis& a) {
   const theory::StzFit& f = a.fit;
-  const auto corr = [&f](int i, int j) { return f.cov[i][j] / (f.err[i] * f.err[j]); };
+  const auto corr = [&f](int i, int j) { return correlation(f, i, j); };
   io::write_table(out.file("fit_" + tag + ".dat"),
                   {"mu", "A", "A_err", "kappa", "kappa_err", "zeta", "zeta_err", "chi2", "dof", "s_star", "s_star_err",
                    "theta_deg", "theta_deg_err", "corr_A_kappa", "corr_A_zeta", "corr_kappa_zeta", "balance_means_ratio",
                    "balance_means_rms_pull", "theory_means_ratio", "theory_means_rms_pull", "inv_zeta", "inv_zeta_err", "reference_rate",
-                   "s_at_reference", "s_at_reference_err", "theory_rows_ratio", "theory_rows_rms_pull"},
+                   "s_at_reference", "s_at_reference_err", "theory_rows_ratio", "theory_rows_rms_pull", "at_boundary",
+                   "inv_zeta_free", "inv_zeta_free_err", "inv_zeta_upper95", "zeta_lower95", "s_star_upper95",
+                   "theta_deg_upper95"},
                   {{a.mu},
                    {f.p.A},
                    {f.err[0]},
@@ -213,7 +230,14 @@ void write_stz_tables(const FigureOutput& out, const std::string& tag, const Stz
                    {a.s_at_reference},
                    {a.s_at_reference_err},
                    {a.theory_vs_rows.mean_ratio},
-                   {a.theory_vs_rows.rms_pull}},
+                   {a.theory_vs_rows.rms_pull},
+                   {f.at_boundary() ? 1.0 : 0.0},
+                   {f.inv_zeta_free},
+                   {f.inv_zeta_free_err},
+                   {f.inv_zeta_upper95},
+                   {f.zeta_lower95},
+                   {f.s_star_upper95},
+                   {f.theta_star_upper95 * kDegree}},
                   out.header_lines());
   io::write_table(out.file("stz_shear_" + tag + ".dat"),
                   {"nu", "sigma_over_p", "sigma_over_p_err", "gd_over_sqrtT", "gd_over_sqrtT_err", "sigma_eff",
@@ -239,32 +263,53 @@ void write_stz_tables(const FigureOutput& out, const std::string& tag, const Stz
 // The parameters are, to first order, linear in the steady means they are
 // fitted to. The golden steady means carry 4 x (3 x block SE) (replicas
 // scatter 3x the block SE, measured): the same inflation applied to the
-// parameter errors gives 12 x their standard errors.
+// parameter errors gives 12 x their standard errors. Keys only for what the
+// fit has: zeta and theta* inside the region; on the boundary (zeta = inf,
+// theta* = 0 exactly) the upper limit on 1/zeta instead, which moves with the
+// free fit's 1/zeta, hence 12 x its error. The region itself is an exact key.
 void golden_stz(FigureOutput& out, const std::string& tag, const StzShearAnalysis& a) {
   const theory::StzFit& f = a.fit;
+  out.golden("stz_at_boundary_" + tag, f.at_boundary() ? 1.0 : 0.0, 0.0, 0.0,
+             "1 if the best 1/zeta <= 0 put the fit on the boundary 1/zeta = 0 (no yield stress); exact");
   const char* why = "fitted STZ parameter; tol = 4 x (3 x its standard error), as for the steady means it is fitted to";
   out.golden("stz_A_" + tag, f.p.A, 0.0, 12 * f.err[0], why);
   out.golden("stz_kappa_" + tag, f.p.kappa, 0.0, 12 * f.err[1], why);
-  out.golden("stz_zeta_" + tag, f.p.zeta, 0.0, 12 * f.err[2], why);
+  if (!f.at_boundary()) out.golden("stz_zeta_" + tag, f.p.zeta, 0.0, 12 * f.err[2], why);
   char key[64];
   std::snprintf(key, sizeof key, "stz_sigma_over_p_at_rate%.2g_%s", kReferenceRate, tag.c_str());
   out.golden(key, a.s_at_reference, 0.0, 12 * a.s_at_reference_err,
              "fitted sigma/p at a fixed gd/sqrt(T); tol = 4 x (3 x its propagated standard error)");
-  out.golden("stz_repose_deg_" + tag, f.theta_star * kDegree, 0.0, 12 * f.theta_star_err * kDegree,
-             "predicted repose angle; tol = 4 x (3 x its propagated standard error)");
+  if (f.at_boundary())
+    out.golden("stz_inv_zeta_upper95_" + tag, f.inv_zeta_upper95, 0.0, 12 * f.inv_zeta_free_err,
+               "95% upper limit on 1/zeta (fit at 1/zeta = 0); tol = 4 x (3 x the free fit's 1/zeta error)");
+  else
+    out.golden("stz_repose_deg_" + tag, f.theta_star * kDegree, 0.0, 12 * f.theta_star_err * kDegree,
+               "predicted repose angle; tol = 4 x (3 x its propagated standard error)");
 }
 
 std::string summarize_stz(const StzShearAnalysis& a) {
   const theory::StzFit& f = a.fit;
-  char buf[768];
-  std::snprintf(buf, sizeof buf,
-                "mu=%g: A=%.4g(%.2g) kappa=%.4g(%.2g) zeta=%.4g(%.2g) [1/zeta=%.3g(%.2g)] chi2/dof=%.3g/%d "
-                "s*=%.4g(%.2g) theta*=%.3g(%.2g) deg; T/p closure (pred/meas, rms pull): balance vs <T>/<p> %.3g "
-                "(%.2g), theory vs <T>/<p> %.3g (%.2g), theory vs row-by-row T/p %.3g (%.2g)",
-                a.mu, f.p.A, f.err[0], f.p.kappa, f.err[1], f.p.zeta, f.err[2], f.inv_zeta, f.inv_zeta_err, f.chi2,
-                f.dof, f.s_star, f.s_star_err, f.theta_star * kDegree, f.theta_star_err * kDegree,
+  char zeta[200], limit[160], closure[300], buf[900];
+  if (f.at_boundary())
+    std::snprintf(zeta, sizeof zeta,
+                  "zeta=inf (1/zeta <= %.3g at 95%%; free fit 1/zeta=%.3g(%.2g) <= 0: no yield stress, fit at 1/zeta=0)",
+                  f.inv_zeta_upper95, f.inv_zeta_free, f.inv_zeta_free_err);
+  else
+    std::snprintf(zeta, sizeof zeta, "zeta=%.4g(%.2g) [1/zeta=%.3g(%.2g), <= %.3g at 95%%]", f.p.zeta, f.err[2],
+                  f.inv_zeta, f.inv_zeta_err, f.inv_zeta_upper95);
+  if (f.at_boundary())
+    std::snprintf(limit, sizeof limit, "s*=0 (<= %.3g at 95%%) theta*=0 (<= %.3g deg at 95%%)", f.s_star_upper95,
+                  f.theta_star_upper95 * kDegree);
+  else
+    std::snprintf(limit, sizeof limit, "s*=%.4g(%.2g) theta*=%.3g(%.2g) deg", f.s_star, f.s_star_err,
+                  f.theta_star * kDegree, f.theta_star_err * kDegree);
+  std::snprintf(closure, sizeof closure,
+                "T/p closure (pred/meas, rms pull): balance vs <T>/<p> %.3g (%.2g), theory vs <T>/<p> %.3g (%.2g), "
+                "theory vs row-by-row T/p %.3g (%.2g)",
                 a.balance_vs_means.mean_ratio, a.balance_vs_means.rms_pull, a.theory_vs_means.mean_ratio,
                 a.theory_vs_means.rms_pull, a.theory_vs_rows.mean_ratio, a.theory_vs_rows.rms_pull);
+  std::snprintf(buf, sizeof buf, "mu=%g: A=%.4g(%.2g) kappa=%.4g(%.2g) %s chi2/dof=%.3g/%d %s; %s", a.mu, f.p.A,
+                f.err[0], f.p.kappa, f.err[1], zeta, f.chi2, f.dof, limit, closure);
   return buf;
 }
 
@@ -293,8 +338,11 @@ StzInclinePrediction predict_incline(const StzShearAnalysis& shear, const Inclin
     if (pt.failed.empty() && pt.status == FlowStatus::stopped && pt.theta_deg < p.lowest_steady_deg &&
         !(pt.theta_deg <= p.highest_stopped_below_deg))
       p.highest_stopped_below_deg = pt.theta_deg;
+  // On the boundary (no yield stress) theta* = 0 with error 0; the upper limit says how far it may go.
+  p.fit_at_boundary = shear.fit.at_boundary();
   p.predicted_repose_deg = shear.fit.theta_star * kDegree;
   p.predicted_repose_err_deg = shear.fit.theta_star_err * kDegree;
+  p.predicted_repose_upper95_deg = shear.fit.theta_star_upper95 * kDegree;
   return p;
 }
 
@@ -307,6 +355,8 @@ void write_incline_prediction(const FigureOutput& out, io::H5Writer& h5, const s
   h5.attr(group, "highest_stopped_below_deg", p.highest_stopped_below_deg);
   h5.attr(group, "predicted_repose_deg", p.predicted_repose_deg);
   h5.attr(group, "predicted_repose_deg_err", p.predicted_repose_err_deg);
+  h5.attr(group, "predicted_repose_deg_upper95", p.predicted_repose_upper95_deg);
+  h5.attr(group, "fit_at_boundary", p.fit_at_boundary ? 1 : 0);
   const std::vector<std::string> names = {"theta_deg", "nu", "nu_err", "sigma_over_p", "sigma_over_p_err",
                                           "gd_over_sqrtT", "gd_over_sqrtT_err", "residual", "sigma_over_p_on_curve"};
   const std::vector<std::vector<double>> cols = {p.theta_deg, p.nu, p.nu_err, p.s, p.s_err,
@@ -315,24 +365,30 @@ void write_incline_prediction(const FigureOutput& out, io::H5Writer& h5, const s
   io::write_table(out.file("stz_incline_" + tag + ".dat"), names, cols, out.header_lines());
   io::write_table(out.file("incline_summary_" + tag + ".dat"),
                   {"mu", "steady_points", "rms_residual", "lowest_steady_deg", "highest_stopped_below_deg",
-                   "predicted_repose_deg", "predicted_repose_deg_err"},
+                   "predicted_repose_deg", "predicted_repose_deg_err", "predicted_repose_deg_upper95", "fit_at_boundary"},
                   {{p.mu},
                    {static_cast<double>(p.theta_deg.size())},
                    {p.rms_residual},
                    {p.lowest_steady_deg},
                    {p.highest_stopped_below_deg},
                    {p.predicted_repose_deg},
-                   {p.predicted_repose_err_deg}},
+                   {p.predicted_repose_err_deg},
+                   {p.predicted_repose_upper95_deg},
+                   {p.fit_at_boundary ? 1.0 : 0.0}},
                   out.header_lines());
 }
 
 std::string summarize_incline_prediction(const StzInclinePrediction& p) {
-  char buf[400];
+  char repose[160], buf[500];
+  if (p.fit_at_boundary)
+    std::snprintf(repose, sizeof repose, "predicted 0 (no yield stress in the shear fit; <= %.3g deg at 95%%)",
+                  p.predicted_repose_upper95_deg);
+  else
+    std::snprintf(repose, sizeof repose, "predicted %.3g(%.2g) deg", p.predicted_repose_deg, p.predicted_repose_err_deg);
   std::snprintf(buf, sizeof buf,
-                "mu=%g incline: %zu steady points, RMS residual from the shear fit %.3g error bars; repose angle "
-                "predicted %.3g(%.2g) deg, measured: stopped at %.3g deg, lowest steady %.3g deg",
-                p.mu, p.theta_deg.size(), p.rms_residual, p.predicted_repose_deg, p.predicted_repose_err_deg,
-                p.highest_stopped_below_deg, p.lowest_steady_deg);
+                "mu=%g incline: %zu steady points, RMS residual from the shear fit %.3g error bars; repose angle %s, "
+                "measured: stopped at %.3g deg, lowest steady %.3g deg",
+                p.mu, p.theta_deg.size(), p.rms_residual, repose, p.highest_stopped_below_deg, p.lowest_steady_deg);
   return buf;
 }
 

@@ -62,7 +62,10 @@ struct StzInclinePrediction {
   double rms_residual = 0;         // NaN without steady points
   double lowest_steady_deg = 0;    // NaN without steady points
   double highest_stopped_below_deg = 0;  // largest angle below it where the layer stopped (NaN if none)
-  double predicted_repose_deg = 0, predicted_repose_err_deg = 0;
+  // theta* of the shear fit; 0 (error 0) when the fit is on the boundary
+  // (no yield stress), where the 95% upper limit is the informative number.
+  bool fit_at_boundary = false;
+  double predicted_repose_deg = 0, predicted_repose_err_deg = 0, predicted_repose_upper95_deg = 0;
 };
 
 StzInclinePrediction predict_incline(const StzShearAnalysis& shear, const InclineSweepOutcome& incline);
@@ -78,15 +81,17 @@ std::string summarize_incline_prediction(const StzInclinePrediction& p);
 StzShearAnalysis analyse_stz_sweep(const SweepOutcome& sweep, double mu, double alpha_max_nu);
 
 // HDF5 under `group`: /fit attributes (parameters, errors, covariance, chi2,
-// dof, s*, theta*), /alpha_fit attributes, per-point datasets.
+// dof, s*, theta*, the boundary flag and the 95% limits; zeta = inf on the
+// boundary), /alpha_fit attributes, per-point datasets.
 void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnalysis& a);
 
 // Tables fit_<tag>.dat (one row), stz_shear_<tag>.dat (per point) and
 // curve_<tag>.dat (the fitted branch from s* to beyond the data).
 void write_stz_tables(const FigureOutput& out, const std::string& tag, const StzShearAnalysis& a);
 
-// Golden entries: A, kappa, zeta and theta* with tolerance 12 x their
-// standard error (see the .cpp).
+// Golden entries: the boundary flag (exact); A, kappa, sigma/p at the
+// reference rate and, inside the region, zeta and theta* (on the boundary the
+// upper limit on 1/zeta) with tolerance 12 x their standard error (see the .cpp).
 void golden_stz(FigureOutput& out, const std::string& tag, const StzShearAnalysis& a);
 
 // One-line summary for stderr.
