@@ -20,10 +20,13 @@ ft = system("ls '".datadir."' | sed -n 's/^fit_\\(mu.*\\)[.]dat$/\\1/p' | grep -
 s0 = datadir.'/stz_shear_mu0.dat'; s4 = datadir.'/stz_shear_'.ft.'.dat'
 c0 = datadir.'/curve_mu0.dat'; c4 = datadir.'/curve_'.ft.'.dat'
 i0 = datadir.'/stz_incline_mu0.dat'; i4 = datadir.'/stz_incline_'.ft.'.dat'
-# A column without a finite value (a correlation with zeta on the boundary)
-# leaves T_mean undefined: NaN then.
+# Only the columns used are read (a correlation with zeta is NaN on the
+# boundary: stats would warn); a column without a finite value leaves
+# T_mean undefined: NaN then.
 array P0[34]; array P4[34]; array Q0[9]; array Q4[9]
-do for [i=1:34] {
+used = '2 3 4 5 6 7 8 9 12 13 17 18 19 20 26 28 31 34'
+do for [k=1:words(used)] {
+  i = int(word(used, k))
   stats datadir.'/fit_mu0.dat' using i nooutput name 'T'
   P0[i] = (exists('T_mean') ? T_mean : NaN)
   stats datadir.'/fit_'.ft.'.dat' using i nooutput name 'T'

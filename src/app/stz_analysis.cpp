@@ -265,8 +265,11 @@ void write_stz_tables(const FigureOutput& out, const std::string& tag, const Stz
 // scatter 3x the block SE, measured): the same inflation applied to the
 // parameter errors gives 12 x their standard errors. Keys only for what the
 // fit has: zeta and theta* inside the region; on the boundary (zeta = inf,
-// theta* = 0 exactly) the upper limit on 1/zeta instead, which moves with the
-// free fit's 1/zeta, hence 12 x its error. The region itself is an exact key.
+// theta* = 0 exactly) the upper limit on 1/zeta instead. Its scale is the
+// error of 1/zeta the chi2 rise implies near the limit, (limit - 0) / 1.645:
+// the free fit's local 1/zeta error is no guide there (measured at mu = 0.4,
+// quick: 0.13 against a limit of 0.042, the chi2 surface is far from
+// quadratic). The region itself is an exact key.
 void golden_stz(FigureOutput& out, const std::string& tag, const StzShearAnalysis& a) {
   const theory::StzFit& f = a.fit;
   out.golden("stz_at_boundary_" + tag, f.at_boundary() ? 1.0 : 0.0, 0.0, 0.0,
@@ -280,8 +283,8 @@ void golden_stz(FigureOutput& out, const std::string& tag, const StzShearAnalysi
   out.golden(key, a.s_at_reference, 0.0, 12 * a.s_at_reference_err,
              "fitted sigma/p at a fixed gd/sqrt(T); tol = 4 x (3 x its propagated standard error)");
   if (f.at_boundary())
-    out.golden("stz_inv_zeta_upper95_" + tag, f.inv_zeta_upper95, 0.0, 12 * f.inv_zeta_free_err,
-               "95% upper limit on 1/zeta (fit at 1/zeta = 0); tol = 4 x (3 x the free fit's 1/zeta error)");
+    out.golden("stz_inv_zeta_upper95_" + tag, f.inv_zeta_upper95, 0.0, 12 * f.inv_zeta_upper95 / 1.645,
+               "95% upper limit on 1/zeta (fit at 1/zeta = 0); tol = 4 x (3 x the 1/zeta error limit/1.645 it implies)");
   else
     out.golden("stz_repose_deg_" + tag, f.theta_star * kDegree, 0.0, 12 * f.theta_star_err * kDegree,
                "predicted repose angle; tol = 4 x (3 x its propagated standard error)");
