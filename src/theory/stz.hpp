@@ -118,10 +118,11 @@ StzProfilePoint profile_stz(const StzData& d, double inv_zeta, const std::vector
 // by more than 1e-6 of its standard error between effective-variance updates.
 //
 // The physical region is c >= 0. If the free best c is <= 0, the maximum-
-// likelihood fit constrained to c >= 0 lies on the boundary c = 0 (chi2 is
-// locally quadratic in c with its minimum outside the region): the fit is
-// then the two-parameter one, y = A sinh(kappa s), with the same effective
-// variances, region = boundary, zeta = infinity, dof = points - 2.
+// likelihood fit constrained to c >= 0 lies on the boundary c = 0 (to the
+// extent chi2 is near quadratic in c, with its minimum outside the region):
+// the fit is then the two-parameter one, y = A sinh(kappa s), with the
+// effective variances iterated as above, region = boundary, zeta = infinity,
+// dof = points - 2.
 // In both cases the one-sided 95% upper limit on c is where the profile
 // chi2(c), with the weights held at the free fit's effective errors
 // (profile_stz with sigma_eff_free), exceeds its minimum over c >= 0 by
