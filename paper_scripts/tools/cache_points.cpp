@@ -6,7 +6,10 @@
 // cache: without it, two drivers run side by side would each work through
 // their sweeps on one core, and the shared points would make one wait for
 // the other (the cache's file locks keep them from computing a point twice).
+// On a cluster, each point is one job of an array (--list, --index).
 //   cache_points --preset paper --threads 2
+//   cache_points --preset paper --list                      # number of points, then one line each
+//   cache_points --preset paper --index 7 --cache /shared/cdrheo-cache
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -50,6 +53,12 @@ std::vector<Job> jobs_costliest_first(const app::CrossGeometrySettings& s) {
   return jobs;
 }
 
+std::string computed_text(double wall, double cpu) {
+  char b[96];
+  std::snprintf(b, sizeof b, "computed in %.1f s wall, %.1f s CPU", wall, cpu);
+  return b;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,11 +67,26 @@ int main(int argc, char** argv) {
     app::CrossGeometrySettings s;
     s.frictional = true;
     app::add_cross_geometry_options(cli, s);
+    long index = -1;
+    bool list = false;
+    cli.add_count("--index", index, -1, "compute only this point, 0-based (see --list); -1: all");
+    cli.add_flag("--list", list, "print the number of points and one line per point, run nothing");
     cli.parse();
     app::finish_cross_geometry_options(common, s);
-    const std::vector<Job> jobs = jobs_costliest_first(s);
+    std::vector<Job> jobs = jobs_costliest_first(s);
+    if (list) {
+      std::printf("%zu\n", jobs.size());
+      for (std::size_t k = 0; k < jobs.size(); ++k) std::printf("# %zu %s\n", k, jobs[k].name.c_str());
+      return 0;
+    }
+    if (index >= 0) {
+      if (static_cast<std::size_t>(index) >= jobs.size())
+        throw Error("--index must be in [0, " + std::to_string(jobs.size()) + ") (see --list)");
+      jobs = {jobs[static_cast<std::size_t>(index)]};
+    }
     std::vector<char> cached(jobs.size(), 0);
     std::vector<double> seconds(jobs.size(), 0.0), cpu(jobs.size(), 0.0);
+    std::vector<std::string> verdict(jobs.size());
     const auto start = std::chrono::steady_clock::now();
     std::size_t done = 0, computed = 0;
     double cpu_total = 0;
@@ -75,9 +99,12 @@ int main(int argc, char** argv) {
           if (jobs[k].incline) {
             app::InclineSweepPoint r;
             cached[k] = app::run_or_load_incline_point(jobs[k].slope, s.incline.cache_dir, true, r);
+            verdict[k] = std::string(" [") + app::to_string(r.status) + "]";
           } else {
             app::ShearPointResult r;
             cached[k] = app::run_or_load_point(jobs[k].shear, s.shear.cache_dir, true, r);
+            const std::string why = app::distrust_reason(r);
+            verdict[k] = why.empty() ? "" : " [not trusted: " + why + "]";
           }
           seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           cpu[k] = thread_cpu_seconds() - c0;
@@ -90,12 +117,11 @@ int main(int argc, char** argv) {
           }
           if (common.quiet) return;
           const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          std::fprintf(stderr, "[cache_points] %zu/%zu %s: %s%s\n", done, jobs.size(), jobs[k].name.c_str(),
+          std::fprintf(stderr, "[cache_points] %zu/%zu %s%s: %s%s\n", done, jobs.size(), jobs[k].name.c_str(),
+                       verdict[k].c_str(),
                        !failure.empty() ? ("cannot run (the figure will say so): " + failure).c_str()
                        : cached[k]      ? "from cache"
-                                        : ("computed in " + std::to_string(static_cast<long>(seconds[k])) + " s wall, " +
-                                           std::to_string(static_cast<long>(cpu[k])) + " s CPU")
-                                              .c_str(),
+                                        : computed_text(seconds[k], cpu[k]).c_str(),
                        app::eta_suffix(elapsed, done, jobs.size()).c_str());
         });
     // A point that cannot run (a density that jams) is the figures' business: they report it.
