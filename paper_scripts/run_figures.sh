@@ -3,7 +3,8 @@
 # and lists the PNGs. First every cached sweep point of the preset in one
 # pool over all cores (cache_points, costliest first), then the drivers two
 # at a time (they read those points; the single runs are single-threaded).
-# Usage: paper_scripts/run_figures.sh BUILD_DIR PRESET
+# Usage: [OUT_ROOT=dir] paper_scripts/run_figures.sh BUILD_DIR PRESET
+# (OUT_ROOT: where the figure folders and the report go, default out/)
 set -euo pipefail
 build=${1:?build dir}
 preset=${2:-quick}
@@ -11,6 +12,7 @@ jobs=${JOBS:-2}
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "$build" && pwd)
 cd "$top"  # the drivers' default cache folder, out/cache, is relative to here
+out_root=$(realpath -m "${OUT_ROOT:-$top/out}")
 mapfile -t drivers < <(find "$build" -maxdepth 1 -type f -executable -name 'fig[0-9][0-9]_*' | sort)
 if [ ${#drivers[@]} -eq 0 ]; then echo "run_figures: no figure drivers in $build" >&2; exit 1; fi
 # Cores are shared out among the drivers that run at once (spinning solver
@@ -22,15 +24,15 @@ status=0
 # A driver that fails leaves out/<name>/last_run_failed.txt with its error,
 # so the report does not show the previous run's figure as if it were new.
 printf '%s\n' "${drivers[@]}" | xargs -P "$jobs" -I{} bash -c '
-  name=$(basename "$1"); dir="$3/out/$name"; mkdir -p "$dir"; err=$(mktemp)
+  name=$(basename "$1"); dir="$3/$name"; mkdir -p "$dir"; err=$(mktemp)
   if "$1" --preset "$2" --out "$dir" --threads "$4" --quiet 2> "$err"; then
     cat "$err" >&2; rm -f "$err" "$dir/last_run_failed.txt"
   else
     cat "$err" >&2; grep -v "^\s*$" "$err" | tail -n 3 > "$dir/last_run_failed.txt"; rm -f "$err"
     echo "run_figures: $name failed" >&2; exit 1  # not 255: xargs would stop starting the others
-  fi' _ {} "$preset" "$top" "$threads" || status=$?
+  fi' _ {} "$preset" "$out_root" "$threads" || status=$?
 echo "figures ($preset preset) done in $(( $(date +%s) - start )) s:"
-for d in "${drivers[@]}"; do n=$(basename "$d"); ls "$top/out/$n/$n.png" 2>/dev/null || echo "  missing: $n.png"; done
+for d in "${drivers[@]}"; do n=$(basename "$d"); ls "$out_root/$n/$n.png" 2>/dev/null || echo "  missing: $n.png"; done
 # The report shows what exists, also after a failure (missing figures: "not run").
-"$top/paper_scripts/make_report.sh" "$build" || status=$?
+"$top/paper_scripts/make_report.sh" "$build" "$out_root" "$out_root/report" || status=$?
 exit "$status"

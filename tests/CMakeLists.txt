@@ -110,3 +110,9 @@ if(CDRHEO_BASH)
            COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/sources/check_analysis_sources.sh ${CMAKE_SOURCE_DIR})
   set_tests_properties(analysis_sources PROPERTIES LABELS unit TIMEOUT 60)
 endif()
+# make figures' runner: a failing driver is marked, the others still run.
+if(TARGET report AND CDRHEO_BASH)
+  add_test(NAME run_figures_failure
+           COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/figures/check_run_figures.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(run_figures_failure PROPERTIES LABELS report TIMEOUT 180)
+endif()
