@@ -40,6 +40,8 @@ void add_incline_options(Cli& cli, InclinePoint& pt) {
   cli.add_positive("--Lx", pt.pile.Lx_D, "strip width, periodic in x", "mean diameters");
   cli.add_positive("--dt", pt.incline.dt, "time step of the flow", "sqrt(length/g); sqrt(<D>/g) = 1.183");
   cli.add_positive("--settle-dt", pt.settle_dt, "time step of the deposition", "sqrt(length/g)");
+  cli.add_positive("--settle-tol", pt.pile.settle_tol, "NLGS tolerance of the deposition (its rest test needs a tight solve)",
+                   "dimensionless");
   cli.add_positive("--tol", pt.incline.tol, "NLGS relative tolerance on the impulses", "dimensionless");
   cli.add_count("--max-sweeps", pt.incline.max_sweeps, 1, "NLGS sweep cap per step");
   cli.add_range("--relax", pt.incline.relax, 0.0, 2.0, "NLGS over-relaxation factor", "dimensionless", true, true);

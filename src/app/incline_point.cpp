@@ -112,6 +112,7 @@ void check_incline_point(const InclinePoint& pt) {
   pos(pt.pile.Lx_D, "strip width Lx");
   pos(pt.pile.H_D, "pile height H");
   pos(pt.settle_dt, "deposition time step");
+  pos(pt.pile.settle_tol, "deposition NLGS tolerance");
   pos(pt.t_max, "time limit t_max");
   pos(pt.t_avg, "averaging time");
   pos(pt.block_time, "block time");
@@ -467,6 +468,7 @@ void write_incline_point(io::H5Writer& h5, const std::string& group, const Incli
   h5.attr(par, "mu", pt.incline.mu);
   h5.attr(par, "dt", pt.incline.dt);
   h5.attr(par, "settle_dt", pt.settle_dt);
+  h5.attr(par, "settle_tol", pt.pile.settle_tol);
   h5.attr(par, "tol", pt.incline.tol);
   h5.attr(par, "max_sweeps", static_cast<std::int64_t>(pt.incline.max_sweeps));
   h5.attr(par, "relax", pt.incline.relax);

@@ -37,12 +37,12 @@ std::string incline_point_key(const InclinePoint& pt) {
   const PileOptions& p = pt.pile;
   std::snprintf(buf, sizeof buf,
                 "cdrheo-incline-point v1; theta=%.17g g=%.17g dt=%.17g mu=%.17g tol=%.17g max_sweeps=%d relax=%.17g "
-                "skin=%.17g order=%d; Lx=%.17g H=%.17g fill=%.17g insert=%.17g ke_rest=%.17g max_settle=%.17g; "
+                "skin=%.17g order=%d; Lx=%.17g H=%.17g fill=%.17g insert=%.17g ke_rest=%.17g max_settle=%.17g settle_tol=%.17g; "
                 "seed=%llu settle_dt=%.17g t_max=%.17g t_min=%.17g steady_tol=%.17g accel_tol=%.17g ke_flow=%.17g "
                 "t_avg=%.17g block=%.17g series_dt=%.17g sample_every=%d slab=%.17g margin=%.17g; "
                 "mean_radius=%.17g relative_width=%.17g; simulation=%s",
                 q.theta_deg, q.g, q.dt, q.mu, q.tol, q.max_sweeps, q.relax, q.skin, q.contact_order, p.Lx_D, p.H_D,
-                p.nu_fill, p.insert_fraction, p.ke_rest, p.max_settle_time, static_cast<unsigned long long>(pt.seed),
+                p.nu_fill, p.insert_fraction, p.ke_rest, p.max_settle_time, p.settle_tol, static_cast<unsigned long long>(pt.seed),
                 pt.settle_dt, pt.t_max, pt.t_min, pt.steady_tol, pt.accel_tol, pt.ke_flow, pt.t_avg, pt.block_time,
                 pt.series_dt, pt.sample_every, pt.slab_D, pt.bulk_margin_D, pt.material.mean_radius,
                 pt.material.relative_width, io::simulation_version().c_str());
@@ -154,9 +154,12 @@ void apply_incline_sweep_preset(const std::string& preset, InclineSweepSettings&
   } else {
     // One angle that stops and one that accelerates on each side of the
     // steady range (first-pass scan: mu = 0 steady 8-20 deg, mu = 0.4 20-26).
+    // Not 10 deg for mu = 0: at the edge of the range, it is steady or
+    // drifting depending on the deposited pile (it changed with the
+    // deposition's tolerance); 12 deg is steady in both.
     s.base.t_avg = 60.0;
     s.base.t_max = 400.0;
-    s.theta_frictionless = {4, 10, 14, 18, 26};
+    s.theta_frictionless = {4, 12, 14, 18, 26};
     s.theta_frictional = {14, 21, 24, 32};
   }
   s.thetas_mu0_text = join_angles(s.theta_frictionless);

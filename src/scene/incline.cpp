@@ -69,6 +69,12 @@ void Incline::set_dt(double dt) {
   p_.dt = dt;
 }
 
+void Incline::set_tol(double tol) {
+  if (!(tol > 0) || !std::isfinite(tol)) throw Error("NLGS tolerance must be positive and finite");
+  p_.tol = tol;
+  solver_.tol = tol;
+}
+
 void Incline::step() {
   last_ = InclineStepReport{};
   update_contacts();
@@ -345,6 +351,7 @@ Incline make_settled_pile(const PileOptions& opt, const InclineParams& params, c
   InclineParams p = params;
   p.theta_deg = 0.0;  // gravity normal to the base while the pile settles
   if (opt.settle_dt > 0) p.dt = opt.settle_dt;
+  if (opt.settle_tol > 0) p.tol = opt.settle_tol;
   Incline sim(p, std::move(g), strip);
   const double m_mean = 4.0 * mat.mean_r2();
   const double ke_unit = m_mean * p.g * D * static_cast<double>(n);
@@ -366,6 +373,7 @@ Incline make_settled_pile(const PileOptions& opt, const InclineParams& params, c
     }
   }
   sim.set_dt(params.dt);
+  sim.set_tol(params.tol);
   if (!rest)
     throw Error("the deposited pile did not come to rest within t = " + fmt(t_max) + " (KE per grain " + fmt(ke) +
                 " <m> g <D>, limit " + fmt(opt.ke_rest) + ")");

@@ -91,6 +91,7 @@ class Incline {
   double dt() const { return p_.dt; }
   // Changes the time step from the next step on (the settling uses its own).
   void set_dt(double dt);
+  void set_tol(double tol);
   double gx() const { return gx_; }
   double gy() const { return gy_; }
   std::int64_t steps() const { return steps_; }
@@ -134,6 +135,10 @@ struct PileOptions {
   double ke_rest = 1e-6;       // settled: KE per mobile grain < ke_rest * <m> g <D>
   double max_settle_time = 0;  // 0: automatic (50 free-fall times of the column)
   double settle_dt = 0;        // time step of the settling; 0: the run's dt
+  // NLGS tolerance of the settling; 0: the run's. The rest test (KE below
+  // ke_rest) needs a tighter solve than the flow: at tol 1e-3 a frictionless
+  // 50 <D> pile keeps KE ~5e-6 per grain from solver noise and never rests.
+  double settle_tol = 1e-4;
 };
 
 // A row of touching fixed grains centred on y = 0 spanning [0, Lx) exactly:

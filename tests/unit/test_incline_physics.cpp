@@ -331,3 +331,27 @@ TEST(InclineStatus, BadParametersAreErrors) {
   g.inv_m[0] = 0.0;  // infinite mass but finite inertia: inconsistent
   EXPECT_THROW(Incline(InclineParams{}, g, PeriodicStrip(10)), cdrheo::Error);
 }
+
+// The deposition solves to its own tolerance (its rest test needs a tight
+// solve; at the flow's 1e-3 a 50 <D> frictionless pile never comes to rest)
+// and hands the run back with the flow's tolerance and time step.
+TEST(InclineDeposition, SettlesAtItsOwnToleranceAndRestoresTheRunsOne) {
+  InclineParams p;
+  p.tol = 1e-3;
+  p.dt = 4e-3;
+  cdrheo::PileOptions po;
+  po.Lx_D = 8;
+  po.H_D = 6;
+  po.settle_dt = 8e-3;
+  po.settle_tol = 1e-5;
+  cdrheo::PileInfo info;
+  const Incline s = cdrheo::make_settled_pile(po, p, cdrheo::Material{}, 3, &info);
+  EXPECT_EQ(s.params().tol, 1e-3);
+  EXPECT_EQ(s.params().dt, 4e-3);
+  EXPECT_LT(info.ke_final, po.ke_rest);
+  // The settling itself ran at settle_tol: a looser one gives another pile.
+  po.settle_tol = 1e-2;
+  cdrheo::PileInfo loose;
+  (void)cdrheo::make_settled_pile(po, p, cdrheo::Material{}, 3, &loose);
+  EXPECT_NE(info.settle_steps * 1.0 + info.height, loose.settle_steps * 1.0 + loose.height);
+}
