@@ -7,7 +7,6 @@
 // predictions, with their distance from the curve in error bars and the
 // predicted repose angle against the incline's steady range. Also the
 // energy-balance closure: T/p predicted with alpha(nu) of figure 13 (second plot).
-#include <chrono>
 #include <cstdio>
 
 #include "app/alpha_fit.hpp"
@@ -18,53 +17,53 @@
 
 using namespace cdrheo;
 
+namespace {
+// The STZ fit of each friction's shear sweep, its incline prediction, the
+// tables, HDF5 groups and golden entries.
+void analyse(const app::CrossGeometryFigure& f, double alpha_max_nu) {
+  const app::CrossGeometryRuns& r = f.runs;
+  const double mu_f = f.settings.shear.mu_frictional;
+  char tag_f[32];
+  std::snprintf(tag_f, sizeof tag_f, "mu%g", mu_f);  // as write_cross_geometry names it
+  const struct {
+    const app::SweepOutcome& shear;
+    const app::InclineSweepOutcome& incline;
+    double mu;
+    const char* tag;
+  } sets[] = {{r.shear_mu0, r.incline_mu0, 0.0, "mu0"}, {r.shear_muf, r.incline_muf, mu_f, tag_f}};
+  for (const auto& set : sets) {
+    const app::StzShearAnalysis a = app::analyse_stz_sweep(set.shear, set.mu, alpha_max_nu);
+    app::write_stz_h5(f.h5, std::string("/stz_") + set.tag, a);
+    app::write_stz_tables(f.out, set.tag, a);
+    const app::StzInclinePrediction pred = app::predict_incline(a, set.incline);
+    app::write_incline_prediction(f.out, f.h5, std::string("/stz_incline_") + set.tag, set.tag, pred);
+    app::golden_sweep_points(f.out, set.shear, {"sigma_over_p", "gd_over_sqrtT", "T_over_p"}, set.tag);
+    app::golden_incline_sweep(f.out, set.incline, set.tag, {"sigma_over_p", "gd_over_sqrtT"});
+    app::golden_stz(f.out, set.tag, a);
+    std::fprintf(stderr, "%s\n%s\n", app::summarize_stz(a).c_str(), app::summarize_incline_prediction(pred).c_str());
+  }
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   return app::run_main("fig14_money", argc, argv, [](app::Cli& cli) {
-    auto& common = cli.common();
     app::CrossGeometrySettings s;
     s.frictional = true;
-    app::add_cross_geometry_options(cli, s);
     double alpha_max_nu = app::kAlphaFitMaxNu;
     cli.add_range("--alpha-fit-max-nu", alpha_max_nu, 0.0, 0.9,
                   "largest packing fraction in the alpha(nu) fit of the T/p closure", "dimensionless", true, true);
-    cli.parse();
-    app::finish_cross_geometry_options(common, s);
-    s.shear.mu_frictional = s.incline.mu_frictional;  // one frictional mu for both geometries
-    char tag_f[32];
-    std::snprintf(tag_f, sizeof tag_f, "mu%g", s.incline.mu_frictional);  // as write_cross_geometry names it
-    // Fail before the runs if the alpha(nu) fit cannot have its 3 points.
-    for (const auto* nus : {&s.shear.nu_frictionless, &s.shear.nu_frictional}) {
-      int n = 0;
-      for (double nu : *nus) n += nu <= alpha_max_nu;
-      if (n < 3)
-        throw Error("--alpha-fit-max-nu " + std::to_string(alpha_max_nu) +
-                    " leaves fewer than 3 packing fractions of a shear sweep for the alpha(nu) fit");
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    app::FigureOutput out(cli, "fig14_money", app::describe_inputs(s), CDRHEO_FIGURE_DIR);
-
-    const app::CrossGeometryRuns r = app::run_cross_geometry(s);
-    io::H5Writer h5(out.file("fig14_money.h5"));
-    io::write_provenance(h5, out.provenance());
-    app::write_cross_geometry(out, h5, s, r);
-    const struct {
-      const app::SweepOutcome& shear;
-      const app::InclineSweepOutcome& incline;
-      double mu;
-      const char* tag;
-    } sets[] = {{r.shear_mu0, r.incline_mu0, 0.0, "mu0"}, {r.shear_muf, r.incline_muf, s.shear.mu_frictional, tag_f}};
-    for (const auto& set : sets) {
-      const app::StzShearAnalysis a = app::analyse_stz_sweep(set.shear, set.mu, alpha_max_nu);
-      app::write_stz_h5(h5, std::string("/stz_") + set.tag, a);
-      app::write_stz_tables(out, set.tag, a);
-      const app::StzInclinePrediction pred = app::predict_incline(a, set.incline);
-      app::write_incline_prediction(out, h5, std::string("/stz_incline_") + set.tag, set.tag, pred);
-      app::golden_sweep_points(out, set.shear, {"sigma_over_p", "gd_over_sqrtT", "T_over_p"}, set.tag);
-      app::golden_incline_sweep(out, set.incline, set.tag, {"sigma_over_p", "gd_over_sqrtT"});
-      app::golden_stz(out, set.tag, a);
-      std::fprintf(stderr, "%s\n%s\n", app::summarize_stz(a).c_str(), app::summarize_incline_prediction(pred).c_str());
-    }
-    h5.commit();
-    return out.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const auto check = [&](app::CrossGeometrySettings& set) {
+      set.shear.mu_frictional = set.incline.mu_frictional;  // one frictional mu for both geometries
+      // Fail before the runs if the alpha(nu) fit cannot have its 3 points.
+      for (const auto* nus : {&set.shear.nu_frictionless, &set.shear.nu_frictional}) {
+        int n = 0;
+        for (double nu : *nus) n += nu <= alpha_max_nu;
+        if (n < 3)
+          throw Error("--alpha-fit-max-nu " + std::to_string(alpha_max_nu) +
+                      " leaves fewer than 3 packing fractions of a shear sweep for the alpha(nu) fit");
+      }
+    };
+    return app::run_cross_geometry_figure(cli, "fig14_money", CDRHEO_FIGURE_DIR, s, check,
+                                          [&](const app::CrossGeometryFigure& f) { analyse(f, alpha_max_nu); });
   });
 }

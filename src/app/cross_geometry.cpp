@@ -1,5 +1,6 @@
 #include "app/cross_geometry.hpp"
 
+#include <chrono>
 #include <cstdio>
 
 #include "app/sweep_output.hpp"
@@ -98,6 +99,25 @@ void golden_incline_sweep(FigureOutput& out, const InclineSweepOutcome& o, const
       out.golden_steady(key, p.bulk.at(q));
     }
   }
+}
+
+int run_cross_geometry_figure(Cli& cli, const std::string& name, const std::string& figure_dir,
+                              CrossGeometrySettings s, const std::function<void(CrossGeometrySettings&)>& after_parse,
+                              const std::function<void(const CrossGeometryFigure&)>& analyse) {
+  auto& common = cli.common();
+  add_cross_geometry_options(cli, s);
+  cli.parse();
+  finish_cross_geometry_options(common, s);
+  if (after_parse) after_parse(s);
+  const auto t0 = std::chrono::steady_clock::now();
+  FigureOutput out(cli, name, describe_inputs(s), figure_dir);
+  const CrossGeometryRuns r = run_cross_geometry(s);
+  io::H5Writer h5(out.file(name + ".h5"));
+  io::write_provenance(h5, out.provenance());
+  write_cross_geometry(out, h5, s, r);
+  analyse({common, s, r, out, h5});
+  h5.commit();
+  return out.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
 }  // namespace cdrheo::app

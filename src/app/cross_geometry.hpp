@@ -2,6 +2,7 @@
 // What figures 9 and 10 share: the shear density sweep(s) and the incline
 // angle sweep(s) with their caches (both run in parallel over --threads),
 // written to HDF5 and tables, and golden entries for the incline points.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,25 @@ CrossGeometryRuns run_cross_geometry(const CrossGeometrySettings& s);
 // and the tables shear_mu0.dat, incline_mu0.dat (...).
 void write_cross_geometry(FigureOutput& out, io::H5Writer& h5, const CrossGeometrySettings& s,
                           const CrossGeometryRuns& r);
+
+// What a cross-geometry figure's own analysis receives.
+struct CrossGeometryFigure {
+  const CommonOptions& common;
+  const CrossGeometrySettings& settings;
+  const CrossGeometryRuns& runs;
+  FigureOutput& out;
+  io::H5Writer& h5;  // provenance and the shared groups written; committed after analyse()
+};
+
+// The shape shared by figures 9, 10 and 14: registers the cross-geometry
+// options (a figure adds its own on cli before the call), parses, lets
+// after_parse adjust or check the settings (it may throw, before any run),
+// runs both geometries, writes <name>.h5 with provenance and the shared
+// groups, hands everything to analyse() and finishes the output. Returns the
+// exit code.
+int run_cross_geometry_figure(Cli& cli, const std::string& name, const std::string& figure_dir,
+                              CrossGeometrySettings s, const std::function<void(CrossGeometrySettings&)>& after_parse,
+                              const std::function<void(const CrossGeometryFigure&)>& analyse);
 
 // Golden: each point's flow status (exact: the angles lie clearly inside or
 // outside the steady range) and the given bulk quantities of the steady ones.
