@@ -116,3 +116,11 @@ if(TARGET report AND CDRHEO_BASH)
            COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/figures/check_run_figures.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(run_figures_failure PROPERTIES LABELS report TIMEOUT 180)
 endif()
+# README's results tables come from paper_scripts/results_tables.sh: checked
+# on the golden runs' figure 10 tables (every point a row, errors attached).
+if(CDRHEO_BASH)
+  add_test(NAME results_tables
+           COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/figures/check_results_tables.sh
+                   ${CMAKE_SOURCE_DIR}/paper_scripts/results_tables.sh ${CMAKE_BINARY_DIR}/golden_out)
+  set_tests_properties(results_tables PROPERTIES LABELS report TIMEOUT 60 FIXTURES_REQUIRED golden_outputs)
+endif()

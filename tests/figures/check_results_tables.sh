@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# results_tables.sh on the golden runs' outputs: one shear row per sweep
+# point, one incline row per angle, every steady row with its error bars, no
+# missing column; and a one-line error for a folder without figure 10.
+# Usage: check_results_tables.sh SCRIPT OUTPUTS_DIR
+set -euo pipefail
+script=$1 outputs=$2
+d="$outputs/fig10_lemoney"
+tables=$(bash "$script" "$outputs")
+rows() { grep -vc '^#' "$@" | awk -F: '{ s += $NF } END { print s }'; }
+want_shear=$(rows "$d/shear_mu0.dat" "$d/shear_mu0.4.dat")
+want_incline=$(rows "$d/incline_mu0.dat" "$d/incline_mu0.4.dat")
+got_shear=$(grep -cE '^\| (0|0\.4) \| 0\.[0-9]{3}' <<<"$tables" || true)
+got_incline=$(grep -cE '^\| (0|0\.4) \| [0-9]+ \| [a-z]+ \|' <<<"$tables" || true)
+fail=0
+[ "$got_shear" = "$want_shear" ] || { echo "shear rows: $got_shear, sweep points: $want_shear"; fail=1; }
+[ "$got_incline" = "$want_incline" ] || { echo "incline rows: $got_incline, angles: $want_incline"; fail=1; }
+# A steady incline row and every shear row carry 6 or more values with errors.
+if grep -E '^\| (0|0\.4) \| 0\.[0-9]{3}' <<<"$tables" | grep -vqE '(± [^|]*\|.*){6}'; then
+  echo "a shear row lacks error bars"; fail=1
+fi
+steady=$(grep -cE '\| steady \|' <<<"$tables" || true)
+[ "$steady" -gt 0 ] || { echo "no steady incline row"; fail=1; }
+if grep -E '\| steady \|' <<<"$tables" | grep -vqE '(± [^|]*\|.*){4}'; then
+  echo "a steady incline row lacks error bars"; fail=1
+fi
+empty=$(mktemp -d)
+if msg=$(bash "$script" "$empty" 2>&1); then echo "no error for a folder without figure 10"; fail=1; fi
+grep -q 'fig10_lemoney/shear_mu0.dat is missing' <<<"$msg" || { echo "unexpected message: $msg"; fail=1; }
+rmdir "$empty"
+[ $fail = 0 ] && echo "results_tables: $got_shear shear rows, $got_incline incline rows ($steady steady): ok"
+exit $fail
