@@ -44,7 +44,7 @@ echo "|---|---|---|---|---|---|---|---|---|---|"
 for f in incline_mu0 incline_mu0.4; do
   awk "$lib"'
   BEGIN { split("failed steady stopped creeping accelerating decelerating drifting", name, " ") }
-  { s = name[c("status") + 2]
+  { s = name[c("status") + 2] (c("status") == 0 && c("trusted") != 1 ? " (untrusted)" : "")
     if (c("status") != 0) { printf "| %g | %g | %s | | | %.4f | | | | %.0f |\n", c("mu"), c("theta_deg"), s, c("tan_theta"), c("sweeps_mean"); next }
     printf "| %g | %g | %s | %s | %s | %.4f | %s | %s | %.0f | %.0f |\n", c("mu"), c("theta_deg"), s,
       pm(c("nu"), c("nu_err")), pm(c("sigma_over_p"), c("sigma_over_p_err")), c("tan_theta"),

@@ -9,6 +9,7 @@
 #include "app/number_list.hpp"
 #include "app/parallel_points.hpp"
 #include "app/point_cache.hpp"
+#include "app/solver_trust.hpp"
 #include "core/error.hpp"
 #include "io/provenance.hpp"
 #include "io/stats_io.hpp"
@@ -110,6 +111,10 @@ std::string join_angles(const std::vector<double>& v) {
 }
 
 }  // namespace
+
+std::string InclineSweepPoint::distrust_reason() const {
+  return solver_distrust_reason(capped_fraction, max_overlap_over_D);
+}
 
 double InclineSweepPoint::tan_theta() const { return std::tan(theta_deg * std::numbers::pi / 180.0); }
 
@@ -296,9 +301,10 @@ std::vector<std::pair<std::string, std::vector<double>>> sweep_columns(const Inc
   col("status", status_code);
   col("steady", [](const InclineSweepPoint& p) { return p.steady() ? 1.0 : 0.0; });
   col("tan_theta", [](const InclineSweepPoint& p) { return p.tan_theta(); });
+  // Untrusted steady flows keep their values here (steady = 0, trusted = 0).
   for (const auto& q : incline_sweep_quantities()) {
-    col(q, [&](const InclineSweepPoint& p) { return p.steady() ? p.bulk.at(q).mean : kNaN; });
-    col(q + "_err", [&](const InclineSweepPoint& p) { return p.steady() ? p.bulk.at(q).error : kNaN; });
+    col(q, [&](const InclineSweepPoint& p) { return p.has_bulk() ? p.bulk.at(q).mean : kNaN; });
+    col(q + "_err", [&](const InclineSweepPoint& p) { return p.has_bulk() ? p.bulk.at(q).error : kNaN; });
   }
   col("t_steady", [](const InclineSweepPoint& p) { return p.t_steady; });
   col("accel_fraction", [](const InclineSweepPoint& p) { return p.accel_fraction; });
@@ -307,10 +313,17 @@ std::vector<std::pair<std::string, std::vector<double>>> sweep_columns(const Inc
   col("capped_fraction", [](const InclineSweepPoint& p) { return p.capped_fraction; });
   col("max_overlap_over_D", [](const InclineSweepPoint& p) { return p.max_overlap_over_D; });
   col("sweeps_mean", [](const InclineSweepPoint& p) { return p.sweeps_mean; });
+  col("trusted", [](const InclineSweepPoint& p) { return p.distrust_reason().empty() ? 1.0 : 0.0; });
   return c;
 }
 
 std::string status_name(const InclineSweepPoint& p) { return p.failed.empty() ? to_string(p.status) : "failed"; }
+
+// The point's one-line message, with the reason when its solves are not trusted.
+std::string message_with_trust(const InclineSweepPoint& p) {
+  const std::string why = p.failed.empty() ? p.distrust_reason() : "";
+  return why.empty() ? p.message : p.message + " [not trusted: " + why + "]";
+}
 
 }  // namespace
 
@@ -318,12 +331,14 @@ void write_incline_sweep_table(const std::string& path, const InclineSweepOutcom
                                const std::vector<std::string>& header) {
   std::vector<std::string> hdr = header;
   hdr.push_back("status codes: -1 failed, 0 steady, 1 stopped, 2 creeping, 3 accelerating, 4 decelerating, 5 drifting");
+  hdr.push_back("steady = 1: status steady and trusted (< 1% of steps at the sweep cap, overlaps < 1e-3 <D>); the "
+                "figures compare and fit only these");
   char line[96];
   std::snprintf(line, sizeof line, "steady angles: %g to %g deg", o.lowest_steady_deg(), o.highest_steady_deg());
   hdr.push_back(line);
   for (const auto& p : o.points) {
     std::snprintf(line, sizeof line, "theta=%g mu=%g H=%g %s: ", p.theta_deg, p.mu, p.H_D, status_name(p).c_str());
-    hdr.push_back(line + p.message);
+    hdr.push_back(line + message_with_trust(p));
   }
   std::vector<std::string> names;
   std::vector<std::vector<double>> cols;
@@ -343,7 +358,7 @@ void write_incline_sweep_h5(io::H5Writer& h5, const std::string& group, const In
   h5.attr(g.empty() ? "/" : g, "steady_range_hi_deg", o.highest_steady_deg());
   for (std::size_t k = 0; k < o.points.size(); ++k) {
     h5.attr(g.empty() ? "/" : g, "status_" + std::to_string(k), status_name(o.points[k]));
-    h5.attr(g.empty() ? "/" : g, "message_" + std::to_string(k), o.points[k].message);
+    h5.attr(g.empty() ? "/" : g, "message_" + std::to_string(k), message_with_trust(o.points[k]));
   }
 }
 

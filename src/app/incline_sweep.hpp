@@ -72,7 +72,12 @@ struct InclineSweepPoint {
   std::size_t n_mobile = 0;
   std::string cache_file;
 
-  bool steady() const { return failed.empty() && status == FlowStatus::steady; }
+  // A steady flow: bulk means exist.
+  bool has_bulk() const { return failed.empty() && status == FlowStatus::steady; }
+  // "" when the solves are trusted (app/solver_trust.hpp), else the reason.
+  std::string distrust_reason() const;
+  // Steady and trusted: the points the figures compare, fit and draw.
+  bool steady() const { return has_bulk() && distrust_reason().empty(); }
   double tan_theta() const;
 };
 
@@ -80,7 +85,7 @@ struct InclineSweepOutcome {
   std::vector<InclineSweepPoint> points;  // in the order of the angles
   int computed = 0, cached = 0;
 
-  std::vector<std::size_t> steady_points() const;  // indices of steady points
+  std::vector<std::size_t> steady_points() const;  // indices of steady (and trusted) points
   // Lowest / highest steady angle, NaN when no point is steady.
   double lowest_steady_deg() const;
   double highest_steady_deg() const;

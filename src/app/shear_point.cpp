@@ -9,6 +9,7 @@
 #include "app/checkpoint.hpp"
 #include "app/progress.hpp"
 #include "app/shear_store.hpp"
+#include "app/solver_trust.hpp"
 #include "core/cpu_clock.hpp"
 #include "core/error.hpp"
 #include "io/stats_io.hpp"
@@ -55,16 +56,7 @@ void check(const ShearPoint& pt) {
 }  // namespace
 
 std::string distrust_reason(const ShearPointResult& r) {
-  char buf[160];
-  if (r.capped_fraction >= 0.01) {
-    std::snprintf(buf, sizeof buf, "%.2g%% of steps hit the sweep cap", 100 * r.capped_fraction);
-    return buf;
-  }
-  if (r.max_overlap_over_D >= 1e-3) {
-    std::snprintf(buf, sizeof buf, "overlaps reached %.2g <D>", r.max_overlap_over_D);
-    return buf;
-  }
-  return "";
+  return solver_distrust_reason(r.capped_fraction, r.max_overlap_over_D);
 }
 
 ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet, const RunControl& ctl) {

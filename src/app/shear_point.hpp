@@ -54,9 +54,9 @@ struct ShearPointResult {
   std::vector<Snapshot> snapshots;
 };
 
-// Whether the solver kept up over the run: fewer than 1% of the steps at
-// the sweep cap and no overlap beyond 1e-3 <D>. Returns "" when trusted,
-// else the reason. Untrusted points are drawn apart (or left out) and reported.
+// Whether the solver kept up over the run (app/solver_trust.hpp). Returns ""
+// when trusted, else the reason. Untrusted points are drawn apart (or left
+// out) and reported.
 std::string distrust_reason(const ShearPointResult& r);
 
 // Checkpointing of a run (none by default). With a checkpoint path, a run

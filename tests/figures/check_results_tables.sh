@@ -11,7 +11,7 @@ rows() { grep -vc '^#' "$@" | awk -F: '{ s += $NF } END { print s }'; }
 want_shear=$(rows "$d/shear_mu0.dat" "$d/shear_mu0.4.dat")
 want_incline=$(rows "$d/incline_mu0.dat" "$d/incline_mu0.4.dat")
 got_shear=$(grep -cE '^\| (0|0\.4) \| 0\.[0-9]{3}' <<<"$tables" || true)
-got_incline=$(grep -cE '^\| (0|0\.4) \| [0-9]+ \| [a-z]+ \|' <<<"$tables" || true)
+got_incline=$(grep -cE '^\| (0|0\.4) \| [0-9]+ \| [a-z ()]+ \|' <<<"$tables" || true)
 fail=0
 [ "$got_shear" = "$want_shear" ] || { echo "shear rows: $got_shear, sweep points: $want_shear"; fail=1; }
 [ "$got_incline" = "$want_incline" ] || { echo "incline rows: $got_incline, angles: $want_incline"; fail=1; }

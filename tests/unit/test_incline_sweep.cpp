@@ -11,6 +11,7 @@
 #include "app/curve_distance.hpp"
 #include "app/incline_sweep.hpp"
 #include "core/error.hpp"
+#include "io/table.hpp"
 
 namespace app = cdrheo::app;
 namespace fs = std::filesystem;
@@ -129,6 +130,47 @@ TEST(InclineSweep, BadAngleListsAreErrors) {
   s.thetas_mu0_text = "8, 12,16";
   app::finish_incline_sweep_options(common, s);
   EXPECT_EQ(s.theta_frictionless, (std::vector<double>{8, 12, 16}));
+}
+
+// A steady flow whose solver hit the sweep cap on 1.5% of the steps (as the
+// paper preset's 16 deg, mu = 0.4 pile did) or whose overlaps grew keeps its
+// bulk values in the table but is not steady for the figures: the shear
+// sweeps' rule (app/solver_trust.hpp).
+TEST(InclineSweep, UntrustedSteadyFlowIsKeptButNotCompared) {
+  auto steady_point = [](double theta, double capped, double overlap) {
+    app::InclineSweepPoint p;
+    p.theta_deg = theta;
+    p.status = app::FlowStatus::steady;
+    p.message = "steady";
+    for (const auto& q : app::incline_sweep_quantities()) p.bulk[q] = {0.5, 0.01, 100, 10};
+    p.capped_fraction = capped;
+    p.max_overlap_over_D = overlap;
+    return p;
+  };
+  app::InclineSweepOutcome o;
+  o.points = {steady_point(16, 0.015, 1e-5), steady_point(18, 0.009, 1e-5), steady_point(20, 0.0, 2e-3)};
+  EXPECT_TRUE(o.points[0].has_bulk());
+  EXPECT_FALSE(o.points[0].steady());
+  EXPECT_NE(o.points[0].distrust_reason().find("sweep cap"), std::string::npos);
+  EXPECT_TRUE(o.points[1].steady()) << "0.9% at the cap is below the 1% limit";
+  EXPECT_FALSE(o.points[2].steady());
+  EXPECT_NE(o.points[2].distrust_reason().find("overlaps"), std::string::npos);
+  EXPECT_EQ(o.steady_points(), (std::vector<std::size_t>{1}));
+  EXPECT_EQ(o.lowest_steady_deg(), 18.0);
+  EXPECT_EQ(o.highest_steady_deg(), 18.0);
+
+  const fs::path d = fresh_dir("trust");
+  fs::create_directories(d);
+  const std::string path = (d / "sweep.dat").string();
+  app::write_incline_sweep_table(path, o, {});
+  const auto t = cdrheo::io::read_table(path);
+  EXPECT_EQ(t.column("steady"), (std::vector<double>{0, 1, 0}));
+  EXPECT_EQ(t.column("trusted"), (std::vector<double>{0, 1, 0}));
+  EXPECT_EQ(t.column("sigma_over_p"), (std::vector<double>{0.5, 0.5, 0.5}));
+  EXPECT_NE(slurp(path).find("theta=16 mu=0 H=0 steady: steady [not trusted: 1.5% of steps hit the sweep cap]"),
+            std::string::npos)
+      << slurp(path);
+  fs::remove_all(d);
 }
 
 TEST(CurveDistance, LinearCurveAndErrorsInQuadrature) {
