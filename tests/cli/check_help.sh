@@ -3,11 +3,14 @@
 # every option line shows its default ("[...]"). Figure drivers and any tool
 # that takes --preset must also list the common options --preset --out
 # --seed --threads --quiet; the others (report, layout check, golden_compare)
-# need no preset or seed.
+# need no preset or seed. The tools that write only the point cache
+# (cache_points, shear_sweep_point) list all of them but --out, which they
+# must not offer (it would be ignored).
 # Usage: tests/cli/check_help.sh BUILD_DIR
 set -uo pipefail
 build=${1:?build dir}
 common=(--preset --out --seed --threads --quiet)
+cache_only=" cache_points shear_sweep_point "
 fail=0 n=0
 while read -r exe; do
   name=$(basename "$exe")
@@ -18,7 +21,13 @@ while read -r exe; do
   fi
   if [[ "$name" == fig[0-9][0-9]_* ]] || grep -q -- '--preset' <<<"$help"; then
     for opt in "${common[@]}"; do
-      grep -q -E -- "(^|[ ,])$opt( |,|=|$)" <<<"$help" || { echo "check_help: $name --help lacks $opt"; fail=1; }
+      listed=0
+      grep -q -E -- "(^|[ ,])$opt( |,|=|$)" <<<"$help" && listed=1
+      if [ "$opt" = --out ] && [[ "$cache_only" == *" $name "* ]]; then
+        [ "$listed" -eq 0 ] || { echo "check_help: $name writes only the cache but offers --out"; fail=1; }
+      elif [ "$listed" -eq 0 ]; then
+        echo "check_help: $name --help lacks $opt"; fail=1
+      fi
     done
   fi
   # Option entries ("  --name TYPE  text [default] (units)", a long text
