@@ -47,7 +47,6 @@ int main(int argc, char** argv) {
     auto& common = cli.common();
     common.out = "bench/results";
     app::InclinePoint pt;
-    pt.keep_snapshot = false;
     std::string dt_list = "2e-3,4e-3,8e-3", tol_list = "1e-2,1e-4,1e-6";
     add_incline_options(cli, pt);
     cli.add_string("--dts", dt_list, "comma-separated time steps of the grid");

@@ -85,7 +85,7 @@ void draw(const app::SteadyIncline& run) {
                   me.n, me.error, sd);
     out.golden("bulk_" + k, me.mean, 0.0, 4 * std::max(me.error, sd), why);
   }
-  std::fprintf(stderr, "%s\n", app::summarize(r).c_str());
+  if (!run.common.quiet) std::fprintf(stderr, "%s\n", app::summarize(r).c_str());
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // Computes every cached point of a preset in one pool over all cores: the
-// shear density sweeps (mu = 0 and 0.4) and the incline angle sweeps that
-// figures 1, 3, 6, 7, 9, 10, 12, 13 and 14 read, costliest first (incline,
-// then the densest shear points) so that no core idles at the end.
+// incline point of figures 2 and 8, the shear density sweeps (mu = 0 and
+// 0.4) and the incline angle sweeps that figures 1, 3, 6, 7, 9, 10, 12, 13
+// and 14 read, costliest first (incline, then the densest shear points) so
+// that no core idles at the end. In the paper preset the point of figures 2
+// and 8 is the 12 degree point of the mu = 0 sweep: listed once.
 // `make figures` calls it before the drivers, which then only read the
 // cache: without it, two drivers run side by side would each work through
 // their sweeps on one core, and the shared points would make one wait for
@@ -18,6 +20,8 @@
 
 #include "app/cli.hpp"
 #include "app/cross_geometry.hpp"
+#include "app/incline_options.hpp"
+#include "app/incline_store.hpp"
 #include "app/parallel_points.hpp"
 #include "app/progress.hpp"
 #include "core/cpu_clock.hpp"
@@ -34,14 +38,21 @@ struct Job {
   std::string name;
 };
 
-std::vector<Job> jobs_costliest_first(const app::CrossGeometrySettings& s) {
+// `figure_point`: the preset's point of figures 2 and 8 (their defaults).
+std::vector<Job> jobs_costliest_first(const app::CrossGeometrySettings& s, const app::InclinePoint& figure_point) {
   std::vector<Job> jobs;
+  std::vector<std::string> keys;
   char name[96];
+  auto add_incline = [&](const app::InclinePoint& p, const char* what) {
+    const std::string key = app::incline_point_key(p);
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) return;
+    keys.push_back(key);
+    std::snprintf(name, sizeof name, "%s theta=%g mu=%g H=%g", what, p.incline.theta_deg, p.incline.mu, p.pile.H_D);
+    jobs.push_back({true, {}, p, name});
+  };
+  add_incline(figure_point, "incline (figures 2, 8)");
   for (bool frictional : {true, false})
-    for (const auto& p : app::angle_sweep(s.incline, frictional)) {
-      std::snprintf(name, sizeof name, "incline theta=%g mu=%g H=%g", p.incline.theta_deg, p.incline.mu, p.pile.H_D);
-      jobs.push_back({true, {}, p, name});
-    }
+    for (const auto& p : app::angle_sweep(s.incline, frictional)) add_incline(p, "incline");
   for (bool frictional : {true, false}) {
     auto pts = app::density_sweep(s.shear, frictional);
     std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.nu > b.nu; });
@@ -75,7 +86,10 @@ int main(int argc, char** argv) {
     cli.add_flag("--list", list, "print the number of points and one line per point, run nothing");
     cli.parse();
     app::finish_cross_geometry_options(common, s);
-    std::vector<Job> jobs = jobs_costliest_first(s);
+    app::InclinePoint figure_point;
+    app::apply_incline_preset(common.preset, figure_point);
+    app::finish_incline_options(common, figure_point);
+    std::vector<Job> jobs = jobs_costliest_first(s, figure_point);
     if (list) {
       std::printf("%zu\n", jobs.size());
       for (std::size_t k = 0; k < jobs.size(); ++k) std::printf("# %zu %s\n", k, jobs[k].name.c_str());

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "app/incline_options.hpp"
+#include "app/incline_store.hpp"
 
 namespace cdrheo::app {
 
@@ -11,11 +12,14 @@ int run_steady_incline_figure(Cli& cli, const std::string& name, const std::stri
   auto& common = cli.common();
   InclinePoint pt;
   add_incline_options(cli, pt);
+  std::string cache_dir = "out/cache";
+  cli.add_string("--cache", cache_dir, "folder of cached points (figures 2 and 8 and the angle sweeps share them)");
   cli.parse();
   finish_incline_options(common, pt);
   const auto t0 = std::chrono::steady_clock::now();
   FigureOutput out(cli, name, describe_inputs(pt), figure_dir);
-  const InclineResult r = run_incline_point(pt, name.substr(0, name.find('_')), common.quiet);
+  // From the cache when another figure (or cache_points) ran this point.
+  const InclineResult r = run_or_load_incline_result(pt, cache_dir, common.quiet);
   require_steady(r);
   draw({common, pt, r, out});
   return out.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

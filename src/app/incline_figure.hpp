@@ -18,7 +18,8 @@ struct SteadyIncline {
   FigureOutput& out;
 };
 
-// Registers the incline options, parses, runs the point and hands the steady
+// Registers the incline options and --cache, parses, runs the point (or
+// reads it from the cache: app/incline_store.hpp) and hands the steady
 // run to draw(), which writes the figure's files into out; then finishes the
 // output (timing, golden candidate, gnuplot). Returns the exit code.
 int run_steady_incline_figure(Cli& cli, const std::string& name, const std::string& figure_dir,

@@ -12,6 +12,8 @@ void apply_incline_preset(const std::string& preset, InclinePoint& pt) {
   // incline grid resolves no bias from it; the dt are kept (local dt*gd of the
   // profile about 1.9e-3 quick, 1e-3 paper).
   pt.incline.tol = 1e-3;
+  // As the shear runs: about 2x fewer sweeps than plain Gauss-Seidel here too.
+  pt.incline.relax = 1.5;
   if (preset == "paper") {
     pt.pile.H_D = 50.0;
     pt.incline.dt = 2e-3;
@@ -30,7 +32,6 @@ void apply_incline_preset(const std::string& preset, InclinePoint& pt) {
 }
 
 void add_incline_options(Cli& cli, InclinePoint& pt) {
-  pt.incline.relax = 1.5;  // as the shear runs: about 2x fewer sweeps than plain Gauss-Seidel here too
   cli.common();  // --threads must exist to be described
   cli.set_help("--threads", "worker threads: unused, one incline run is serial", "");
   cli.add_range("--theta", pt.incline.theta_deg, 0.0, 90.0, "incline angle", "degrees", false, true);

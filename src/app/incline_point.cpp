@@ -247,10 +247,8 @@ InclineResult run_incline_point(const InclinePoint& pt, const std::string& label
     r.rebuild_every = all_rebuilds ? static_cast<double>(r.steps) / all_rebuilds : 0.0;
     r.sweeps_mean = r.steps ? static_cast<double>(all_sweeps) / r.steps : 0.0;
     r.wall_seconds = seconds_since(t_run);
-    if (pt.keep_snapshot) {
-      r.snapshot = sim.grains();
-      r.snapshot_time = sim.time() - t0;
-    }
+    r.snapshot = sim.grains();
+    r.snapshot_time = sim.time() - t0;
   };
 
   // ---- 2. tilt and wait for the plateau
@@ -600,10 +598,14 @@ void write_incline_series_table(const std::string& path, const InclineResult& r,
 }
 
 std::string summarize(const InclineResult& r) {
-  char buf[900];
+  char buf[900], cost[96];
+  if (r.from_cache)
+    std::snprintf(cost, sizeof cost, "read from the cache");
+  else
+    std::snprintf(cost, sizeof cost, "deposition %.1fs, run %.1fs", r.deposition_seconds, r.wall_seconds);
   if (r.bulk.empty()) {
-    std::snprintf(buf, sizeof buf, "%s [%s] steps=%lld wall=%.1fs", r.message.c_str(), to_string(r.status),
-                  static_cast<long long>(r.steps), r.wall_seconds);
+    std::snprintf(buf, sizeof buf, "%s [%s] steps=%lld, %s", r.message.c_str(), to_string(r.status),
+                  static_cast<long long>(r.steps), cost);
     return buf;
   }
   auto m = [&](const char* k) { return r.bulk.at(k); };
@@ -612,7 +614,7 @@ std::string summarize(const InclineResult& r) {
                 "%s [%s]; N=%zu surface %.2f <D>, bulk [%.1f, %.1f] <D>: nu=%.4f(%.2g) sigma/p=%.4f(%.2g) "
                 "sigma/Syy=%.4f(%.2g) tan=%.4f T/p=%.4g(%.2g) gd/sqrtT=%.4f(%.2g) N1=%.4f(%.2g) Syy/weight=%.4f(%.2g) "
                 "T fit rms %.2g, accel %.2g%%; sweeps %.1f, capped %.3g%%, overlap %.2g <D>, step/skin %.2g, dt*gd %.2g, rebuild "
-                "every %.1f; deposition %.1fs, run %.1fs",
+                "every %.1f; %s",
                 r.message.c_str(), to_string(r.status), r.pile.n_mobile, r.y_surface / r.point.material.mean_diameter(),
                 r.bulk_lo / r.point.material.mean_diameter(), r.bulk_hi / r.point.material.mean_diameter(),
                 m("nu").mean, m("nu").error, m("sigma_over_p").mean, m("sigma_over_p").error,
@@ -620,7 +622,7 @@ std::string summarize(const InclineResult& r) {
                 m("gd_over_sqrtT").mean, m("gd_over_sqrtT").error, m("N1").mean, m("N1").error,
                 m("syy_over_weight").mean, m("syy_over_weight").error, r.T_fit_rms, 100 * r.accel_fraction, r.sweeps_mean,
                 100 * r.capped_fraction, r.max_overlap_over_D, r.max_step_over_skin, r.max_shear_step,
-                r.rebuild_every, r.deposition_seconds, r.wall_seconds);
+                r.rebuild_every, cost);
   return buf;
 }
 

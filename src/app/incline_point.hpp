@@ -57,7 +57,6 @@ struct InclinePoint {
                                 // spiky: every step, or the stress is noisy)
   double slab_D = 1.0;          // slab height, mean diameters
   double bulk_margin_D = 10.0;  // bulk: this far from the base and the surface
-  bool keep_snapshot = true;    // final configuration in the result
 };
 
 // Throws cdrheo::Error naming the first bad input.
@@ -126,8 +125,9 @@ struct InclineResult {
   double max_shear_step = 0;         // dt * max gd(y) of the profile (the shear code's dt*gd)
   double rebuild_every = 0;          // mean steps between Verlet rebuilds
   double sweeps_mean = 0;
-  double wall_seconds = 0, deposition_seconds = 0;
-  Grains snapshot;                   // final configuration (keep_snapshot)
+  double wall_seconds = 0, deposition_seconds = 0;  // of the computation (not stored: files are deterministic)
+  bool from_cache = false;           // read back from a point file (app/incline_store.hpp)
+  Grains snapshot;                   // final configuration
   double snapshot_time = 0;
 };
 

@@ -6,13 +6,11 @@
 #include <numbers>
 
 #include "app/incline_options.hpp"
+#include "app/incline_store.hpp"
 #include "app/number_list.hpp"
 #include "app/parallel_points.hpp"
-#include "app/point_cache.hpp"
 #include "app/solver_trust.hpp"
 #include "core/error.hpp"
-#include "io/provenance.hpp"
-#include "io/stats_io.hpp"
 #include "io/table.hpp"
 
 namespace cdrheo::app {
@@ -21,37 +19,8 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-constexpr FlowStatus kStatuses[] = {FlowStatus::steady,       FlowStatus::stopped,      FlowStatus::creeping,
-                                    FlowStatus::accelerating, FlowStatus::decelerating, FlowStatus::drifting};
-
-FlowStatus status_from_string(const std::string& s, const std::string& file) {
-  for (FlowStatus f : kStatuses)
-    if (s == to_string(f)) return f;
-  throw Error("'" + file + "': unknown flow status '" + s + "'");
-}
-
-// Canonical text of every input that changes an incline point, plus the
-// simulation version (the hash of the sources that compute it).
-std::string incline_point_key(const InclinePoint& pt) {
-  char buf[1400];
-  const InclineParams& q = pt.incline;
-  const PileOptions& p = pt.pile;
-  std::snprintf(buf, sizeof buf,
-                "cdrheo-incline-point v1; theta=%.17g g=%.17g dt=%.17g mu=%.17g tol=%.17g max_sweeps=%d relax=%.17g "
-                "skin=%.17g order=%d; Lx=%.17g H=%.17g fill=%.17g insert=%.17g ke_rest=%.17g max_settle=%.17g settle_tol=%.17g; "
-                "seed=%llu settle_dt=%.17g t_max=%.17g t_min=%.17g steady_tol=%.17g accel_tol=%.17g ke_flow=%.17g "
-                "t_avg=%.17g block=%.17g series_dt=%.17g sample_every=%d slab=%.17g margin=%.17g; "
-                "mean_radius=%.17g relative_width=%.17g; simulation=%s",
-                q.theta_deg, q.g, q.dt, q.mu, q.tol, q.max_sweeps, q.relax, q.skin, q.contact_order, p.Lx_D, p.H_D,
-                p.nu_fill, p.insert_fraction, p.ke_rest, p.max_settle_time, p.settle_tol, static_cast<unsigned long long>(pt.seed),
-                pt.settle_dt, pt.t_max, pt.t_min, pt.steady_tol, pt.accel_tol, pt.ke_flow, pt.t_avg, pt.block_time,
-                pt.series_dt, pt.sample_every, pt.slab_D, pt.bulk_margin_D, pt.material.mean_radius,
-                pt.material.relative_width, io::simulation_version().c_str());
-  return buf;
-}
-
-// The summary of a finished run; load_summary() reads the same fields back
-// from its cache file with the same arithmetic, so both give the same bits.
+// What the sweep keeps of a run (computed, or read back bit-exactly from
+// its cache file: the same bits either way).
 InclineSweepPoint summary_of(const InclineResult& r) {
   InclineSweepPoint s;
   const InclinePoint& pt = r.point;
@@ -70,34 +39,6 @@ InclineSweepPoint summary_of(const InclineResult& r) {
   s.sweeps_mean = r.sweeps_mean;
   s.n_mobile = r.pile.n_mobile;
   return s;
-}
-
-InclineSweepPoint load_summary(const std::string& path) {
-  io::H5Reader h5(path);
-  InclineSweepPoint s;
-  s.theta_deg = h5.attr_double("/params", "theta_deg");
-  s.mu = h5.attr_double("/params", "mu");
-  s.H_D = h5.attr_double("/params", "H_D");
-  s.status = status_from_string(h5.attr_string("/steady", "status"), path);
-  s.message = h5.attr_string("/steady", "message");
-  if (s.status == FlowStatus::steady) s.bulk = io::read_mean_errors(h5, "/bulk", incline_sweep_quantities());
-  s.t_steady = h5.attr_double("/steady", "t_steady");
-  s.accel_fraction = h5.attr_double("/steady", "accel_fraction");
-  const double D = 2.0 * h5.attr_double("/params", "mean_radius");
-  s.y_surface_D = h5.has_attr("/bulk", "y_surface") ? h5.attr_double("/bulk", "y_surface") / D : kNaN;
-  s.capped_fraction = h5.attr_double("/diagnostics", "capped_fraction");
-  s.max_overlap_over_D = h5.attr_double("/diagnostics", "max_overlap_over_D");
-  s.sweeps_mean = h5.attr_double("/diagnostics", "sweeps_mean");
-  s.n_mobile = static_cast<std::size_t>(h5.attr_int("/deposition", "n_mobile"));
-  return s;
-}
-
-void save_result(const std::string& path, const InclineResult& r) {
-  io::H5Writer h5(path);
-  h5.attr("/", "cache_key", incline_point_key(r.point));
-  h5.attr("/", "code_version", io::code_version());
-  write_incline_point(h5, "/", r);
-  h5.commit();
 }
 
 std::string join_angles(const std::vector<double>& v) {
@@ -148,8 +89,6 @@ const std::vector<std::string>& incline_sweep_quantities() {
 
 void apply_incline_sweep_preset(const std::string& preset, InclineSweepSettings& s) {
   apply_incline_preset(preset, s.base);
-  s.base.incline.relax = 1.5;  // as the single incline runs (add_incline_options)
-  s.base.keep_snapshot = false;
   s.mu_frictional = 0.4;
   if (preset == "paper") {
     // The paper does not list its angles: 2-degree steps from below the
@@ -209,7 +148,6 @@ std::vector<InclinePoint> angle_sweep(const InclineSweepSettings& s, bool fricti
     InclinePoint p = s.base;
     p.incline.theta_deg = theta;
     p.incline.mu = frictional ? s.mu_frictional : 0.0;
-    p.keep_snapshot = false;
     pts.push_back(p);
   }
   return pts;
@@ -217,19 +155,10 @@ std::vector<InclinePoint> angle_sweep(const InclineSweepSettings& s, bool fricti
 
 bool run_or_load_incline_point(const InclinePoint& pt, const std::string& cache_dir, bool quiet,
                                InclineSweepPoint& out) {
-  const std::string key = incline_point_key(pt);
-  const std::string path = cache_file(cache_dir, key);
-  InclineResult r;
-  const bool cached = load_or_compute(
-      path, key, [&] { out = load_summary(path); },
-      [&] {
-        char name[64];
-        std::snprintf(name, sizeof name, "theta=%g mu=%g H=%g", pt.incline.theta_deg, pt.incline.mu, pt.pile.H_D);
-        r = run_incline_point(pt, name, quiet);
-        out = summary_of(r);
-      },
-      [&] { save_result(path, r); }, quiet);
-  out.cache_file = path;
+  bool cached = false;
+  std::string file;
+  out = summary_of(run_or_load_incline_result(pt, cache_dir, quiet, &cached, &file));
+  out.cache_file = file;
   return cached;
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "test_files.hpp"
 
 namespace {
 
@@ -38,11 +39,7 @@ std::string write_text(const std::string& leaf, const std::string& text) {
   return path;
 }
 
-std::string slurp(const std::string& path) {
-  std::ostringstream s;
-  s << std::ifstream(path).rdbuf();
-  return s.str();
-}
+using cdrheo::test_files::slurp;
 
 GoldenFile one_entry(double value, double rel_tol, double abs_tol) {
   return {"fig_test", {}, {{"x", value, rel_tol, abs_tol, "test entry"}}};

@@ -12,24 +12,16 @@
 #include "app/incline_sweep.hpp"
 #include "core/error.hpp"
 #include "io/table.hpp"
+#include "test_files.hpp"
 
 namespace app = cdrheo::app;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using cdrheo::test_files::slurp;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("cdrheo_incline_sweep_" + name);
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return cdrheo::test_files::fresh_temp_dir("incline-sweep-" + name); }
 
 // Small piles well below repose (they stop within a few time units): cheap
 // points that still go through deposition, tilt and the verdict.

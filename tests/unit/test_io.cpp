@@ -18,6 +18,7 @@
 #include "io/gnuplot.hpp"
 #include "io/h5file.hpp"
 #include "io/table.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 using cdrheo::Error;
@@ -45,10 +46,7 @@ class Io : public ::testing::Test {
   fs::path dir_;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using cdrheo::test_files::slurp;
 
 // Expects f() to throw cdrheo::Error whose message contains `needle`.
 template <class F>

@@ -13,16 +13,14 @@
 #include "app/point_cache.hpp"
 #include "app/shear_store.hpp"
 #include "app/shear_sweep.hpp"
+#include "test_files.hpp"
 
 using namespace cdrheo;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(f), {}};
-}
+using cdrheo::test_files::slurp;
 
 app::ShearPoint tiny_point() {
   app::ShearPoint pt;
@@ -34,12 +32,7 @@ app::ShearPoint tiny_point() {
   return pt;
 }
 
-fs::path fresh_dir(const char* name) {
-  fs::path d = fs::temp_directory_path() / (std::string("cdrheo-cache-") + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const char* name) { return cdrheo::test_files::fresh_temp_dir(std::string("cache-") + name); }
 
 }  // namespace
 
