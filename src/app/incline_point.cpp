@@ -176,6 +176,34 @@ PlateauDetector::Verdict PlateauDetector::check(double tol) const {
   return compare(0.5 * t, 0.75 * t, t, tol);
 }
 
+// An approach to a plateau, Q ~ 1 - exp(-t/tau), rises less at t than at
+// t/2 at every t (20% against 24% at t = tau, and below 20% after); a layer
+// under constant acceleration rises by 2/7 at any t. The margins (4x the
+// allowed change, 90% of the rise at t/2, held over 10% of t) come from the
+// series of 10 runs (quick sweeps and figure 8, paper 20 and 22 deg, mu =
+// 0): 3x, 100%, held for one row, called a noisy quick 12 deg flow
+// accelerating at t = 117 (it is steady at 150); with these margins no
+// steady run is called, the quick 26 deg (mu = 0) and 32 deg (mu = 0.4) are
+// called at t = 111 and 113 and the paper's 22 deg (+24% at t = 2000, +23%
+// still at t_max = 4000) at t = 1442.
+bool AccelerationWatch::update(const PlateauDetector& det, const PlateauDetector::Verdict& now, double t_max,
+                               double tol) {
+  constexpr double kFactor = 4.0, kKeep = 0.9, kFrom = 0.25, kHold = 1.1;
+  if (det.t().empty()) return false;
+  const double t = det.t().back();
+  bool rising = t >= kFrom * t_max && now.q_change > kFactor * now.q_allowed;
+  if (rising) {
+    half_ = det.compare(0.25 * t, 0.375 * t, 0.5 * t, tol);
+    rising = now.q_change >= kKeep * half_.q_change;
+  }
+  if (!rising) {
+    since_ = -1;
+    return false;
+  }
+  if (since_ < 0) since_ = t;
+  return t >= kHold * since_;
+}
+
 InclineResult run_incline_point(const InclinePoint& pt, const std::string& label, bool quiet) {
   check_incline_point(pt);
   InclineResult r;
@@ -202,6 +230,7 @@ InclineResult run_incline_point(const InclinePoint& pt, const std::string& label
   double worst_overlap = 0, worst_step = 0;
   bool averaging = false;
   PlateauDetector det;
+  AccelerationWatch accel_watch;
   InclineSeries& S = r.series;
 
   auto advance = [&] {
@@ -273,6 +302,17 @@ InclineResult run_incline_point(const InclinePoint& pt, const std::string& label
     const bool moving = r.plateau.ke_b >= pt.ke_flow;
     if (r.plateau.steady && moving) {
       r.t_steady = t;
+      break;
+    }
+    if (accel_watch.update(det, r.plateau, pt.t_max, pt.steady_tol)) {
+      r.status = FlowStatus::accelerating;
+      std::snprintf(msg, sizeof msg,
+                    "%s: no steady flow: since t = %.4g the flow rate has risen between the last two quarters by more "
+                    "than 4x the allowed change and by at least 90%% of its rise at t/2 (at t = %.4g: %.2g%%, allowed %.2g%%; at "
+                    "t/2: %.2g%%): the growth is not slowing down, as it would on the way to a plateau; the layer "
+                    "keeps accelerating: the angle is above the steady range",
+                    where.c_str(), accel_watch.since(), t, 100 * r.plateau.q_change, 100 * r.plateau.q_allowed,
+                    100 * accel_watch.half().q_change);
       break;
     }
     const double u_max = worst_step * pt.incline.skin / dt;

@@ -17,7 +17,12 @@
 //     the layer moves (KE per grain above ke_flow); a pile whose KE falls
 //     below ke_rest has stopped; no plateau by t_max is a flow that keeps
 //     accelerating (or decelerating, or a pile that creeps below ke_flow)
-//     and is reported so;
+//     and is reported so; a flow whose growth does not slow down is called
+//     accelerating before t_max: from t_max/4 on, when Q has risen between
+//     the last two quarters by more than 4x the allowed change and by at
+//     least 90% of its rise at t/2, at every row for 10% of t (an approach to a
+//     plateau rises less at t than at t/2; a constant acceleration rises by
+//     2/7 at any t);
 //  3. averaging for t_avg: profiles in slabs (measure/profiles.hpp), summed
 //     per block of block_time for error bars; the layer's x momentum may
 //     change by at most accel_tol of the impulse gravity gave it along the
@@ -85,6 +90,21 @@ class PlateauDetector {
 
  private:
   std::vector<double> t_, q_, ke_;
+};
+
+// The early verdict of step 2, fed after every row: true once, from
+// t_max/4 on (t the last time added), `now` (det.check(tol)) has had Q rising
+// by more than 4x the allowed change and by at least 90% of its rise at t/2,
+// at every row since `since()` and for 10% of t.
+class AccelerationWatch {
+ public:
+  bool update(const PlateauDetector& det, const PlateauDetector::Verdict& now, double t_max, double tol);
+  double since() const { return since_; }
+  const PlateauDetector::Verdict& half() const { return half_; }  // the test at t/2, last computed
+
+ private:
+  double since_ = -1;
+  PlateauDetector::Verdict half_;
 };
 
 struct InclineSeries {

@@ -179,3 +179,52 @@ TEST(PlateauDetector, SteadyRampAndSlowApproach) {
   // plateau: the growing quarter windows see it move.
   EXPECT_FALSE(approach.check(0.05).steady);
 }
+
+// The early accelerating verdict: a constant acceleration (a ramp of Q, 2/7
+// between the quarters at every t, up to the noise) is called 10% of t after
+// t_max/4, not before; an approach to a plateau, Q ~ 1 - exp(-t/tau), with
+// noise, is called only if the plateau test alone would not find it by
+// t_max either (tau comparable to t_max: the verdict is the same, sooner);
+// a flow that slows down is never called.
+TEST(PlateauDetector, AcceleratingOnlyWhenTheGrowthDoesNotSlow) {
+  using cdrheo::app::AccelerationWatch;
+  using cdrheo::app::PlateauDetector;
+  const double t_max = 400, tol = 0.05;
+  cdrheo::Rng rng(2);
+  PlateauDetector ramp, decel;
+  AccelerationWatch ramp_w, decel_w;
+  const std::vector<double> taus = {10, 20, 40, 60, 80, 100, 150, 200, 400};
+  std::vector<PlateauDetector> approach(taus.size());
+  std::vector<AccelerationWatch> approach_w(taus.size());
+  std::vector<char> called(taus.size(), 0), found(taus.size(), 0);
+  bool decel_called = false;
+  double ramp_first_call = -1;
+  for (int k = 1; k <= 800; ++k) {
+    const double t = 0.5 * k, noise = 0.01 * (rng.uniform() - 0.5);
+    ramp.add(t, 0.2 * t * (1 + noise), 0.01 * t * t);
+    decel.add(t, 50.0 * (1 + std::exp(-t / 100.0)) * (1 + noise), 7.0);
+    for (std::size_t j = 0; j < taus.size(); ++j) {
+      const double q = 50.0 * (1 - std::exp(-t / taus[j])) * (1 + noise);
+      approach[j].add(t, q, 7.0 * q * q / 2500.0);
+      const auto now = approach[j].check(tol);
+      if (t >= 20 && now.steady) found[j] = 1;
+      if (!found[j] && approach_w[j].update(approach[j], now, t_max, tol)) called[j] = 1;
+    }
+    if (ramp_w.update(ramp, ramp.check(tol), t_max, tol) && ramp_first_call < 0) {
+      ramp_first_call = t;
+      EXPECT_NEAR(ramp_w.half().q_change, 2.0 / 7.0, 0.01);  // the test at t/2, reported
+    }
+    decel_called = decel_called || decel_w.update(decel, decel.check(tol), t_max, tol);
+  }
+  EXPECT_GE(ramp_first_call, 1.1 * t_max / 4);
+  EXPECT_LE(ramp_first_call, 1.1 * t_max / 4 + 1);
+  for (std::size_t j = 0; j < taus.size(); ++j) {
+    if (called[j]) {
+      EXPECT_FALSE(found[j]) << "tau " << taus[j];
+    }
+    if (taus[j] <= 60) {
+      EXPECT_TRUE(found[j]) << "tau " << taus[j];  // the test has plateaus to protect
+    }
+  }
+  EXPECT_FALSE(decel_called);
+}
