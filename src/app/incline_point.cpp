@@ -188,7 +188,6 @@ PlateauDetector::Verdict PlateauDetector::check(double tol) const {
 // still at t_max = 4000) at t = 1442.
 bool AccelerationWatch::update(const PlateauDetector& det, const PlateauDetector::Verdict& now, double t_max,
                                double tol) {
-  constexpr double kFactor = 4.0, kKeep = 0.9, kFrom = 0.25, kHold = 1.1;
   if (det.t().empty()) return false;
   const double t = det.t().back();
   bool rising = t >= kFrom * t_max && now.q_change > kFactor * now.q_allowed;
@@ -308,11 +307,11 @@ InclineResult run_incline_point(const InclinePoint& pt, const std::string& label
       r.status = FlowStatus::accelerating;
       std::snprintf(msg, sizeof msg,
                     "%s: no steady flow: since t = %.4g the flow rate has risen between the last two quarters by more "
-                    "than 4x the allowed change and by at least 90%% of its rise at t/2 (at t = %.4g: %.2g%%, allowed %.2g%%; at "
-                    "t/2: %.2g%%): the growth is not slowing down, as it would on the way to a plateau; the layer "
-                    "keeps accelerating: the angle is above the steady range",
-                    where.c_str(), accel_watch.since(), t, 100 * r.plateau.q_change, 100 * r.plateau.q_allowed,
-                    100 * accel_watch.half().q_change);
+                    "than %gx the allowed change and by at least %g%% of its rise at t/2 (at t = %.4g: %.2g%%, allowed "
+                    "%.2g%%; at t/2: %.2g%%): the growth is not slowing down, as it would on the way to a plateau; the "
+                    "layer keeps accelerating: the angle is above the steady range",
+                    where.c_str(), accel_watch.since(), AccelerationWatch::kFactor, 100 * AccelerationWatch::kKeep, t,
+                    100 * r.plateau.q_change, 100 * r.plateau.q_allowed, 100 * accel_watch.half().q_change);
       break;
     }
     const double u_max = worst_step * pt.incline.skin / dt;
@@ -497,6 +496,17 @@ void require_steady(const InclineResult& r) {
   if (r.status != FlowStatus::steady) throw Error(r.message);
 }
 
+const std::vector<std::pair<const char*, std::vector<double> measure::Profiles::*>>& profile_datasets() {
+  using P = measure::Profiles;
+  // Name order (as the std::map this list replaced), so the files keep their bytes.
+  static const std::vector<std::pair<const char*, std::vector<double> P::*>> columns = {
+      {"M", &P::M},         {"N1", &P::N1},           {"T", &P::T},     {"count", &P::count},
+      {"gd", &P::gd},       {"nu", &P::nu},           {"p", &P::p},     {"sigma", &P::sigma},
+      {"sxx", &P::sxx},     {"sxx_kin", &P::sxx_kin}, {"sxy", &P::sxy}, {"sxy_kin", &P::sxy_kin},
+      {"syx", &P::syx},     {"syy", &P::syy},         {"syy_kin", &P::syy_kin}, {"ux", &P::ux}};
+  return columns;
+}
+
 void write_incline_point(io::H5Writer& h5, const std::string& group, const InclineResult& r) {
   const std::string g = group == "/" ? "" : group;
   const InclinePoint& pt = r.point;
@@ -577,11 +587,7 @@ void write_incline_point(io::H5Writer& h5, const std::string& group, const Incli
     for (double y : P.y) yD.push_back(y / D);
     h5.dataset(pr + "/y", P.y, "length, slab centre");
     h5.dataset(pr + "/y_over_D", yD, "mean diameters");
-    const std::map<std::string, const std::vector<double>*> base = {
-        {"nu", &P.nu}, {"count", &P.count}, {"ux", &P.ux}, {"T", &P.T}, {"gd", &P.gd}, {"sxx", &P.sxx},
-        {"sxy", &P.sxy}, {"syx", &P.syx}, {"syy", &P.syy}, {"sxx_kin", &P.sxx_kin}, {"syy_kin", &P.syy_kin},
-        {"sxy_kin", &P.sxy_kin}, {"p", &P.p}, {"sigma", &P.sigma}, {"N1", &P.N1}, {"M", &P.M}};
-    for (const auto& [k, v] : base) h5.dataset(pr + "/" + k, *v);
+    for (const auto& [k, member] : profile_datasets()) h5.dataset(pr + "/" + k, P.*member);
     for (const auto& [k, v] : r.profiles.col) h5.dataset(pr + "/" + k, v);
     for (const auto& [k, v] : r.profiles.err) h5.dataset(pr + "/" + k + "_err", v);
     const std::string b = g + "/bulk";

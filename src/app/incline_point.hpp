@@ -98,6 +98,11 @@ class PlateauDetector {
 // at every row since `since()` and for 10% of t.
 class AccelerationWatch {
  public:
+  static constexpr double kFactor = 4.0;  // rise > kFactor x the allowed plateau change
+  static constexpr double kKeep = 0.9;    // and >= kKeep x the rise at t/2
+  static constexpr double kFrom = 0.25;   // from kFrom x t_max on
+  static constexpr double kHold = 1.1;    // held from t1 to kHold x t1
+
   bool update(const PlateauDetector& det, const PlateauDetector::Verdict& now, double t_max, double tol);
   double since() const { return since_; }
   const PlateauDetector::Verdict& half() const { return half_; }  // the test at t/2, last computed
@@ -158,6 +163,10 @@ InclineResult run_incline_point(const InclinePoint& pt, const std::string& label
 void require_steady(const InclineResult& r);
 
 void write_incline_point(io::H5Writer& h5, const std::string& group, const InclineResult& r);
+// The measure::Profiles columns write_incline_point stores under
+// <group>/profiles, by dataset name, in the order it writes them (the point
+// store reads them back by the same list).
+const std::vector<std::pair<const char*, std::vector<double> measure::Profiles::*>>& profile_datasets();
 void write_incline_profiles_table(const std::string& path, const InclineResult& r,
                                   const std::vector<std::string>& header_lines);
 void write_incline_series_table(const std::string& path, const InclineResult& r,

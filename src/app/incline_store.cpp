@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "io/provenance.hpp"
 #include "io/stats_io.hpp"
+#include "io/table.hpp"
 
 namespace cdrheo::app {
 
@@ -21,58 +22,30 @@ FlowStatus status_from_string(const std::string& s, const std::string& file) {
   throw Error("'" + file + "': unknown flow status '" + s + "'");
 }
 
-// The profile columns of write_incline_point under /profiles, by name.
-std::vector<std::pair<const char*, std::vector<double> measure::Profiles::*>> profile_columns() {
-  using P = measure::Profiles;
-  return {{"nu", &P::nu},   {"count", &P::count},     {"ux", &P::ux},           {"T", &P::T},
-          {"gd", &P::gd},   {"sxx", &P::sxx},         {"sxy", &P::sxy},         {"syx", &P::syx},
-          {"syy", &P::syy}, {"sxx_kin", &P::sxx_kin}, {"syy_kin", &P::syy_kin}, {"sxy_kin", &P::sxy_kin},
-          {"p", &P::p},     {"sigma", &P::sigma},     {"N1", &P::N1},           {"M", &P::M}};
-}
-
-// Map keys as one attribute ("a,b,c"; names never hold a comma).
+// Map keys as one attribute ("a b c"; names hold no blank), read back with io::split_words.
 template <class Map>
 std::string joined_keys(const Map& m) {
   std::string s;
-  for (const auto& kv : m) s += (s.empty() ? "" : ",") + kv.first;
+  for (const auto& kv : m) s += (s.empty() ? "" : " ") + kv.first;
   return s;
 }
 
-std::vector<std::string> split_names(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start < s.size()) {
-    const std::size_t comma = s.find(',', start);
-    const std::size_t end = comma == std::string::npos ? s.size() : comma;
-    out.push_back(s.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
-}
+using Verdict = PlateauDetector::Verdict;
+const std::pair<const char*, double Verdict::*> kVerdictNumbers[] = {
+    {"q_a", &Verdict::q_a},           {"q_b", &Verdict::q_b},
+    {"ke_a", &Verdict::ke_a},         {"ke_b", &Verdict::ke_b},
+    {"q_change", &Verdict::q_change}, {"ke_change", &Verdict::ke_change},
+    {"q_allowed", &Verdict::q_allowed}, {"ke_allowed", &Verdict::ke_allowed}};
 
-void write_verdict(io::H5Writer& h5, const std::string& group, const PlateauDetector::Verdict& v) {
+void write_verdict(io::H5Writer& h5, const std::string& group, const Verdict& v) {
   h5.attr(group, "steady", static_cast<std::int64_t>(v.steady ? 1 : 0));
-  h5.attr(group, "q_a", v.q_a);
-  h5.attr(group, "q_b", v.q_b);
-  h5.attr(group, "ke_a", v.ke_a);
-  h5.attr(group, "ke_b", v.ke_b);
-  h5.attr(group, "q_change", v.q_change);
-  h5.attr(group, "ke_change", v.ke_change);
-  h5.attr(group, "q_allowed", v.q_allowed);
-  h5.attr(group, "ke_allowed", v.ke_allowed);
+  for (const auto& [name, member] : kVerdictNumbers) h5.attr(group, name, v.*member);
 }
 
-PlateauDetector::Verdict read_verdict(const io::H5Reader& h5, const std::string& group) {
-  PlateauDetector::Verdict v;
+Verdict read_verdict(const io::H5Reader& h5, const std::string& group) {
+  Verdict v;
   v.steady = h5.attr_int(group, "steady") != 0;
-  v.q_a = h5.attr_double(group, "q_a");
-  v.q_b = h5.attr_double(group, "q_b");
-  v.ke_a = h5.attr_double(group, "ke_a");
-  v.ke_b = h5.attr_double(group, "ke_b");
-  v.q_change = h5.attr_double(group, "q_change");
-  v.ke_change = h5.attr_double(group, "ke_change");
-  v.q_allowed = h5.attr_double(group, "q_allowed");
-  v.ke_allowed = h5.attr_double(group, "ke_allowed");
+  for (const auto& [name, member] : kVerdictNumbers) v.*member = h5.attr_double(group, name);
   return v;
 }
 
@@ -167,13 +140,13 @@ InclineResult load_incline_result(const std::string& path, const InclinePoint& p
   if (h5.has("/profiles")) {
     measure::Profiles& P = r.profiles.value;
     P.y = h5.read_doubles("/profiles/y");
-    for (const auto& [name, member] : profile_columns()) P.*member = h5.read_doubles(std::string("/profiles/") + name);
-    for (const auto& k : split_names(h5.attr_string(re, "profile_derived")))
+    for (const auto& [name, member] : profile_datasets()) P.*member = h5.read_doubles(std::string("/profiles/") + name);
+    for (const auto& k : io::split_words(h5.attr_string(re, "profile_derived")))
       r.profiles.col[k] = h5.read_doubles("/profiles/" + k);
-    for (const auto& k : split_names(h5.attr_string(re, "profile_errors")))
+    for (const auto& k : io::split_words(h5.attr_string(re, "profile_errors")))
       r.profiles.err[k] = h5.read_doubles("/profiles/" + k + "_err");
   }
-  const auto bulk_names = split_names(h5.attr_string(re, "bulk_names"));
+  const auto bulk_names = io::split_words(h5.attr_string(re, "bulk_names"));
   if (!bulk_names.empty()) r.bulk = io::read_mean_errors(h5, "/bulk", bulk_names);
   r.y_surface = h5.attr_double(re, "y_surface");
   r.bulk_lo = h5.attr_double(re, "bulk_lo");
