@@ -4,6 +4,7 @@
 
 #include "app/incline_options.hpp"
 #include "app/incline_store.hpp"
+#include "app/point_cache.hpp"
 
 namespace cdrheo::app {
 
@@ -12,8 +13,8 @@ int run_steady_incline_figure(Cli& cli, const std::string& name, const std::stri
   auto& common = cli.common();
   InclinePoint pt;
   add_incline_options(cli, pt);
-  std::string cache_dir = "out/cache";
-  cli.add_string("--cache", cache_dir, "folder of cached points (figures 2 and 8 and the angle sweeps share them)");
+  std::string cache_dir = kDefaultCacheDir;
+  add_cache_option(cli, cache_dir);
   cli.parse();
   finish_incline_options(common, pt);
   const auto t0 = std::chrono::steady_clock::now();

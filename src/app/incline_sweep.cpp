@@ -112,7 +112,7 @@ void apply_incline_sweep_preset(const std::string& preset, InclineSweepSettings&
 
 void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_option) {
   InclinePoint& b = s.base;
-  if (cache_option) cli.add_string("--cache", s.cache_dir, "folder of cached sweep points");
+  if (cache_option) add_cache_option(cli, s.cache_dir);
   cli.add_string("--thetas-mu0", s.thetas_mu0_text, "incline angles of the mu = 0 sweep, degrees, comma-separated");
   cli.add_string("--thetas-mu", s.thetas_mu_text, "incline angles of the frictional sweep, degrees, comma-separated");
   cli.add_positive("--mu-frictional", s.mu_frictional, "friction coefficient of the frictional incline sweep",

@@ -18,6 +18,7 @@
 
 #include "app/cli.hpp"
 #include "app/incline_point.hpp"
+#include "app/point_cache.hpp"
 #include "io/h5file.hpp"
 #include "measure/block_average.hpp"
 
@@ -28,7 +29,7 @@ struct InclineSweepSettings {
   std::vector<double> theta_frictionless;   // degrees, mu = 0
   std::vector<double> theta_frictional;     // degrees, mu = mu_frictional
   double mu_frictional = 0.4;
-  std::string cache_dir = "out/cache";
+  std::string cache_dir = kDefaultCacheDir;
   unsigned threads = 1;                     // points in parallel
   bool quiet = false;
   // Command-line text of the angle lists ("8,12,16"), set by the preset and

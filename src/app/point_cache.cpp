@@ -10,6 +10,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include "app/cli.hpp"
 #include "core/error.hpp"
 #include "io/h5file.hpp"
 
@@ -22,6 +23,10 @@ std::uint64_t key_hash(const std::string& key) {
     h *= 1099511628211ULL;
   }
   return h;
+}
+
+void add_cache_option(Cli& cli, std::string& dir) {
+  cli.add_string("--cache", dir, "folder of cached state points (shared by all figure drivers and cache_points)");
 }
 
 std::string cache_file(const std::string& cache_dir, const std::string& key) {

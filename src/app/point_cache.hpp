@@ -11,6 +11,15 @@
 
 namespace cdrheo::app {
 
+class Cli;
+
+// Where every driver, cache_points and the sweeps look for cached points
+// (relative to the working directory; run_figures.sh runs from the top).
+inline constexpr const char* kDefaultCacheDir = "out/cache";
+
+// Registers --cache (the one cache folder all drivers share) bound to `dir`.
+void add_cache_option(Cli& cli, std::string& dir);
+
 // 64-bit FNV-1a of a key (the cache file names).
 std::uint64_t key_hash(const std::string& key);
 

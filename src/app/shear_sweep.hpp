@@ -6,12 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "app/point_cache.hpp"
 #include "app/shear_point.hpp"
 
 namespace cdrheo::app {
 
 struct SweepOptions {
-  std::string cache_dir = "out/cache";
+  std::string cache_dir = kDefaultCacheDir;
   unsigned threads = 1;
   bool quiet = false;
   std::string label = "sweep";

@@ -36,7 +36,7 @@ void add_sweep_options(Cli& cli, SweepSettings& s) {
   cli.add_positive("--tol", s.base.shear.tol, "NLGS relative tolerance", "dimensionless");
   cli.add_count("--max-sweeps", s.base.shear.max_sweeps, 1, "NLGS sweep cap per step");
   cli.add_range("--relax", s.base.shear.relax, 0.0, 2.0, "NLGS over-relaxation factor", "dimensionless", true, true);
-  cli.add_string("--cache", s.cache_dir, "folder of cached sweep points (shared by the shear figures)");
+  add_cache_option(cli, s.cache_dir);
   cli.on_preset([&s](const std::string& preset) { apply_sweep_preset(preset, s); });
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "app/point_cache.hpp"
 #include "app/shear_point.hpp"
 #include "app/shear_sweep.hpp"
 
@@ -16,7 +17,7 @@ struct SweepSettings {
   ShearPoint base;                    // N, strain, window, dstrain, tol, ... (nu, mu set per point)
   std::vector<double> nu_frictionless, nu_frictional;
   double mu_frictional = 0.4;
-  std::string cache_dir = "out/cache";
+  std::string cache_dir = kDefaultCacheDir;
 };
 
 // quick: N = 400, strain 4, window [1, 4]; paper: N = 2500, strain 10, window [2, 10].
