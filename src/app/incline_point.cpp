@@ -147,20 +147,21 @@ void PlateauDetector::add(double t, double q, double ke) {
   ke_.push_back(ke);
 }
 
-PlateauDetector::Verdict PlateauDetector::compare(double a0, double a1, double b1, double tol) const {
+PlateauDetector::Verdict PlateauDetector::compare(double a0, double a1, double b1, double tol,
+                                                  double se_factor) const {
   Verdict v;
   const auto qa = measure::slice_by(t_, q_, a0, a1), qb = measure::slice_by(t_, q_, a1, b1);
   const auto ka = measure::slice_by(t_, ke_, a0, a1), kb = measure::slice_by(t_, ke_, a1, b1);
   if (qa.size() < 2 || qb.size() < 2) return v;
-  auto test = [](const std::vector<double>& a, const std::vector<double>& b, double tol, double& ma, double& mb,
-                 double& change, double& allowed) {
+  auto test = [se_factor](const std::vector<double>& a, const std::vector<double>& b, double tol, double& ma,
+                          double& mb, double& change, double& allowed) {
     const measure::MeanError ea = measure::block_average(a), eb = measure::block_average(b);
     ma = ea.mean;
     mb = eb.mean;
     const double scale = std::abs(mb) > 0 ? std::abs(mb) : 1.0;
     change = (mb - ma) / scale;
     const double se = std::sqrt(ea.error * ea.error + eb.error * eb.error);
-    allowed = std::max(tol, 2.0 * (std::isfinite(se) ? se : 0.0) / scale);
+    allowed = std::max(tol, se_factor * (std::isfinite(se) ? se : 0.0) / scale);
     return std::abs(change) <= allowed;
   };
   // KE goes as the square of the flow rate: twice the relative change.
@@ -393,7 +394,7 @@ InclineResult run_incline_point(const InclinePoint& pt, const std::string& label
   finish_stats();
 
   r.drift = det.compare(r.t_steady, r.t_steady + 0.5 * pt.t_avg, r.t_steady + pt.t_avg + 0.5 * pt.series_dt,
-                        pt.steady_tol);
+                        PlateauDetector::kDriftTolFactor * pt.steady_tol, PlateauDetector::kDriftSeFactor);
 
   // Profiles: per block, and combined (fluctuations about each block's own
   // local mean, see measure::combine_blocks).
@@ -483,6 +484,16 @@ InclineResult run_incline_point(const InclinePoint& pt, const std::string& label
                   where.c_str(), r.t_steady, 100 * std::abs(r.accel_fraction),
                   r.accel_fraction > 0 ? "acceleration" : "deceleration", 100 * pt.accel_tol,
                   100 * r.drift.q_change);
+    r.message = msg;
+  } else if (!r.drift.steady) {
+    r.status = FlowStatus::drifting;
+    std::snprintf(msg, sizeof msg,
+                  "%s: the plateau found at t = %.4g did not hold over the averaging window: between its halves the "
+                  "flow rate changed by %+.2g%%, the kinetic energy by %+.2g%% (allowed %.2g%%, %.2g%%: %gx the "
+                  "plateau tolerance or %g standard errors); lengthen --t-max/--t-avg or check the angle",
+                  where.c_str(), r.t_steady, 100 * r.drift.q_change, 100 * r.drift.ke_change,
+                  100 * r.drift.q_allowed, 100 * r.drift.ke_allowed, PlateauDetector::kDriftTolFactor,
+                  PlateauDetector::kDriftSeFactor);
     r.message = msg;
   } else {
     std::snprintf(msg, sizeof msg, "%s: steady after %.4g time units (%.4g sqrt(<D>/g)), averaged over %.4g",

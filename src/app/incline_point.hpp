@@ -28,9 +28,13 @@
 //     change by at most accel_tol of the impulse gravity gave it along the
 //     slope over the window (else: drifting, not steady). That fraction is
 //     what the x momentum balance misses (sigma = g sin(theta) M holds only
-//     as far as the layer above does not accelerate), and it is robust to
-//     the slow flow-rate fluctuations of a narrow strip, which make a
-//     halves-of-Q test fail at random (they are reported, not tested).
+//     as far as the layer above does not accelerate). It is blind to a slow
+//     dense flow that speeds up (its momentum is tiny next to the driving),
+//     so the means of Q and KE over the two halves of the window must also
+//     agree, within a looser margin than the plateau test's
+//     (PlateauDetector::kDriftTolFactor, kDriftSeFactor): the slow
+//     flow-rate fluctuations of a narrow strip make the plateau test's own
+//     margin fail at random there.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -82,8 +86,17 @@ class PlateauDetector {
   };
   // Windows [t/2, 3t/4) and [3t/4, t], t the last time added.
   Verdict check(double tol) const;
-  // Same test on two given windows [a0, a1) and [a1, b1].
-  Verdict compare(double a0, double a1, double b1, double tol) const;
+  // Same test on two given windows [a0, a1) and [a1, b1]; the allowed
+  // change is max(tol, se_factor combined standard errors).
+  Verdict compare(double a0, double a1, double b1, double tol, double se_factor = 2.0) const;
+  // The gate on the halves of the averaging window (r.drift): looser than
+  // the plateau test (2x its tolerance, 3 standard errors), so that the
+  // slow flow-rate fluctuations of a narrow strip do not fail it at random,
+  // yet a flow that keeps speeding up while it is averaged does (paper
+  // preset, 8 deg, mu = 0: plateau passed at t_min = 20 on 5-unit windows,
+  // then Q rose by 36% between the halves of the 400-unit window while the
+  // momentum test, 1.1% of the driving, let it pass).
+  static constexpr double kDriftTolFactor = 2.0, kDriftSeFactor = 3.0;
   const std::vector<double>& t() const { return t_; }
   const std::vector<double>& q() const { return q_; }
   const std::vector<double>& ke() const { return ke_; }

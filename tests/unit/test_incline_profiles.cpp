@@ -180,6 +180,31 @@ TEST(PlateauDetector, SteadyRampAndSlowApproach) {
   EXPECT_FALSE(approach.check(0.05).steady);
 }
 
+// The gate on the halves of the averaging window: a noisy steady flow
+// passes, a flow that speeds up by half while it is averaged (the paper
+// preset's 8 deg mu = 0 run rose by 36%) fails, and the margin is
+// se_factor standard errors where the noise dominates.
+TEST(PlateauDetector, DriftGateCatchesAFlowThatSpeedsUpWhileAveraged) {
+  using cdrheo::app::PlateauDetector;
+  cdrheo::Rng rng(3);
+  PlateauDetector noisy, speeding;
+  for (int k = 0; k <= 800; ++k) {
+    const double t = 20 + 0.5 * k, noise = 0.4 * (rng.uniform() - 0.5);
+    noisy.add(t, 30.0 * (1 + noise), 0.2 * (1 + 2 * noise));
+    const double q = 25.0 + 25.0 * (t - 20) / 400;  // 25 -> 50 over the window
+    speeding.add(t, q * (1 + noise), 0.2 * std::pow(q / 25.0, 2) * (1 + 2 * noise));
+  }
+  const double tol = PlateauDetector::kDriftTolFactor * 0.05, se = PlateauDetector::kDriftSeFactor;
+  EXPECT_TRUE(noisy.compare(20, 220, 420.25, tol, se).steady);
+  const auto v = speeding.compare(20, 220, 420.25, tol, se);
+  EXPECT_FALSE(v.steady);
+  EXPECT_NEAR(v.q_change, (43.75 - 31.25) / 43.75, 0.03);  // halves' means of the ramp
+  // Where the standard errors set the margin, it scales with se_factor.
+  const auto two = noisy.compare(20, 220, 420.25, 0.0, 2.0), three = noisy.compare(20, 220, 420.25, 0.0, 3.0);
+  EXPECT_GT(two.q_allowed, 0.0);
+  EXPECT_NEAR(three.q_allowed, 1.5 * two.q_allowed, 1e-12);
+}
+
 // The early accelerating verdict: a constant acceleration (a ramp of Q, 2/7
 // between the quarters at every t, up to the noise) is called 10% of t after
 // t_max/4, not before; an approach to a plateau, Q ~ 1 - exp(-t/tau), with
