@@ -91,10 +91,16 @@ void apply_incline_sweep_preset(const std::string& preset, InclineSweepSettings&
   apply_incline_preset(preset, s.base);
   s.mu_frictional = 0.4;
   if (preset == "paper") {
-    // The paper does not list its angles: 2-degree steps from below the
-    // lowest steady angle to above the highest one of the quick sweep.
-    s.theta_frictionless = {4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24};
-    s.theta_frictional = {14, 16, 18, 20, 22, 24, 26, 28, 30};
+    // The paper does not list its angles: 2-degree steps over the steady
+    // range with one angle that stops below it (and, for mu = 0, one that
+    // accelerates above it). Left out because they add nothing to any
+    // figure but cost (measured 2026-12-16, CPU s): mu = 0 4 deg (6 deg
+    // already stops, 110) and 24 deg (22 deg already accelerates, ~600), and
+    // mu = 0.4 16 deg (steady but untrusted at H = 50: 1.5% of its steps at
+    // the sweep cap, so never drawn or fitted; 1800). --thetas-mu0 and
+    // --thetas-mu add them back.
+    s.theta_frictionless = {6, 8, 10, 12, 14, 16, 18, 20, 22};
+    s.theta_frictional = {14, 18, 20, 22, 24, 26, 28, 30};
   } else {
     // One angle that stops and one that accelerates on each side of the
     // steady range (first-pass scan: mu = 0 steady 8-20 deg, mu = 0.4 20-26).
