@@ -63,6 +63,10 @@ foreach(src ${CDRHEO_TOOLS})
   target_link_libraries(${name} PRIVATE cdrheo)
 endforeach()
 
+# What `make figures` needs (the drivers, cache_points, the report), without
+# the unit tests, which take about 40% of a full build.
+add_custom_target(figure_programs DEPENDS ${CDRHEO_FIGURES} cache_points report)
+
 enable_testing()
 include(GoogleTest)
 file(GLOB CDRHEO_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/unit/*.cpp)

@@ -26,7 +26,8 @@ test-unit: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L unit
 
 # Every figure driver that exists; PRESET=paper for the paper's sizes. Ends with the report.
-figures: build
+figures: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target figure_programs
 	JOBS=$(JOBS) paper_scripts/run_figures.sh $(BUILD) $(PRESET)
 
 # out/report/index.html and report.pdf from whatever out/ holds now.
