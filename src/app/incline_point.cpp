@@ -171,6 +171,10 @@ PlateauDetector::Verdict PlateauDetector::compare(double a0, double a1, double b
   return v;
 }
 
+PlateauDetector::Verdict PlateauDetector::hold(double a0, double a1, double b1, double plateau_tol) const {
+  return compare(a0, a1, b1, kDriftTolFactor * plateau_tol, kDriftSeFactor);
+}
+
 PlateauDetector::Verdict PlateauDetector::check(double tol) const {
   if (t_.empty()) return {};
   const double t = t_.back();
@@ -393,8 +397,8 @@ InclineResult run_incline_point(const InclinePoint& pt, const std::string& label
   r.accel_fraction = (momentum_x().first - px_start) / (sim.gx() * mass * (sim.time() - t_avg_start));
   finish_stats();
 
-  r.drift = det.compare(r.t_steady, r.t_steady + 0.5 * pt.t_avg, r.t_steady + pt.t_avg + 0.5 * pt.series_dt,
-                        PlateauDetector::kDriftTolFactor * pt.steady_tol, PlateauDetector::kDriftSeFactor);
+  r.drift = det.hold(r.t_steady, r.t_steady + 0.5 * pt.t_avg, r.t_steady + pt.t_avg + 0.5 * pt.series_dt,
+                     pt.steady_tol);
 
   // Profiles: per block, and combined (fluctuations about each block's own
   // local mean, see measure::combine_blocks).

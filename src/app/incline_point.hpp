@@ -89,14 +89,14 @@ class PlateauDetector {
   // Same test on two given windows [a0, a1) and [a1, b1]; the allowed
   // change is max(tol, se_factor combined standard errors).
   Verdict compare(double a0, double a1, double b1, double tol, double se_factor = 2.0) const;
-  // The gate on the halves of the averaging window (r.drift): looser than
-  // the plateau test (2x its tolerance, 3 standard errors), so that the
-  // slow flow-rate fluctuations of a narrow strip do not fail it at random,
-  // yet a flow that keeps speeding up while it is averaged does (paper
-  // preset, 8 deg, mu = 0: plateau passed at t_min = 20 on 5-unit windows,
-  // then Q rose by 36% between the halves of the 400-unit window while the
-  // momentum test, 1.1% of the driving, let it pass).
+  // The averaging window's test (step 3, r.drift): compare() on its two
+  // halves with kDriftTolFactor x plateau_tol and kDriftSeFactor standard
+  // errors, looser than the plateau test so that the slow flow-rate
+  // fluctuations of a narrow strip do not fail it at random, yet a flow
+  // that keeps speeding up while it is averaged does (paper preset, 8 deg,
+  // mu = 0: +36% between the halves, while the momentum test saw 1.1%).
   static constexpr double kDriftTolFactor = 2.0, kDriftSeFactor = 3.0;
+  Verdict hold(double a0, double a1, double b1, double plateau_tol) const;
   const std::vector<double>& t() const { return t_; }
   const std::vector<double>& q() const { return q_; }
   const std::vector<double>& ke() const { return ke_; }

@@ -194,10 +194,15 @@ TEST(PlateauDetector, DriftGateCatchesAFlowThatSpeedsUpWhileAveraged) {
     const double q = 25.0 + 25.0 * (t - 20) / 400;  // 25 -> 50 over the window
     speeding.add(t, q * (1 + noise), 0.2 * std::pow(q / 25.0, 2) * (1 + 2 * noise));
   }
-  const double tol = PlateauDetector::kDriftTolFactor * 0.05, se = PlateauDetector::kDriftSeFactor;
-  EXPECT_TRUE(noisy.compare(20, 220, 420.25, tol, se).steady);
-  const auto v = speeding.compare(20, 220, 420.25, tol, se);
+  EXPECT_TRUE(noisy.hold(20, 220, 420.25, 0.05).steady);
+  const auto v = speeding.hold(20, 220, 420.25, 0.05);
   EXPECT_FALSE(v.steady);
+  EXPECT_GE(v.q_allowed, PlateauDetector::kDriftTolFactor * 0.05);  // the looser tolerance applies
+  // and the looser SE factor: hold() is compare() with both factors.
+  const auto same = speeding.compare(20, 220, 420.25, PlateauDetector::kDriftTolFactor * 0.05,
+                                     PlateauDetector::kDriftSeFactor);
+  EXPECT_EQ(v.q_allowed, same.q_allowed);
+  EXPECT_EQ(v.ke_allowed, same.ke_allowed);
   EXPECT_NEAR(v.q_change, (43.75 - 31.25) / 43.75, 0.03);  // halves' means of the ramp
   // Where the standard errors set the margin, it scales with se_factor.
   const auto two = noisy.compare(20, 220, 420.25, 0.0, 2.0), three = noisy.compare(20, 220, 420.25, 0.0, 3.0);
