@@ -64,7 +64,7 @@ foreach(src ${CDRHEO_TOOLS})
 endforeach()
 
 # What `make figures` needs (the drivers, cache_points, the report), without
-# the unit tests, which take about 40% of a full build.
+# the unit tests and tools: 124 of the 284 s of a clean build here (2 cores).
 add_custom_target(figure_programs DEPENDS ${CDRHEO_FIGURES} cache_points report)
 
 enable_testing()

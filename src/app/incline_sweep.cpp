@@ -94,11 +94,12 @@ void apply_incline_sweep_preset(const std::string& preset, InclineSweepSettings&
     // The paper does not list its angles: 2-degree steps over the steady
     // range with one angle that stops below it (and, for mu = 0, one that
     // accelerates above it). Left out because they add nothing to any
-    // figure but cost (measured 2026-12-16, CPU s): mu = 0 4 deg (6 deg
-    // already stops, 110) and 24 deg (22 deg already accelerates, ~600), and
-    // mu = 0.4 16 deg (steady but untrusted at H = 50: 1.5% of its steps at
-    // the sweep cap, so never drawn or fitted; 1800). --thetas-mu0 and
-    // --thetas-mu add them back.
+    // figure (CPU s, this machine, 2026-12-16): mu = 0 4 deg (6 deg already
+    // stops; 77) and 24 deg (22 deg already accelerates; 1788 to t_max,
+    // about 600 estimated with the early verdict), and mu = 0.4 16 deg
+    // (steady but untrusted at H = 50: 1.5% of its steps at the sweep cap,
+    // so never drawn or fitted; 1802). --thetas-mu0 and --thetas-mu add
+    // them back.
     s.theta_frictionless = {6, 8, 10, 12, 14, 16, 18, 20, 22};
     s.theta_frictional = {14, 18, 20, 22, 24, 26, 28, 30};
   } else {
