@@ -50,3 +50,39 @@ for f in incline_mu0 incline_mu0.4; do
       pm(c("nu"), c("nu_err")), pm(c("sigma_over_p"), c("sigma_over_p_err")), c("tan_theta"),
       pm(c("gd_over_sqrtT"), c("gd_over_sqrtT_err")), pm(c("T_over_p"), c("T_over_p_err")), c("t_steady"), c("sweeps_mean") }' "$dir/$f.dat"
 done
+
+# Figure 13's fit of alpha(nu) for mu = 0 and figure 14's STZ fits, as the
+# README's "STZ fit" section shows them.
+f13="$out/fig13_alphavspacking/fit_mu0.dat"
+if [ -f "$f13" ]; then
+  echo
+  awk "$lib"'{ printf "α(ν), μ = 0, ν ≤ %g: α = (%s) exp[(%s) ν], χ²/dof = %.0f/%d\n", c("max_nu"),
+      pm(c("a"), c("a_err")), pm(c("b"), c("b_err")), c("chi2"), c("dof") }' "$f13"
+fi
+dir14="$out/fig14_money"
+if [ -f "$dir14/fit_mu0.dat" ]; then
+  echo
+  echo "| μ | A | κ | ζ (1/ζ) | χ²/dof | σ/p at γ̇/√T = 0.5 | θ* predicted | incline: stops / flows | incline RMS residual |"
+  echo "|---|---|---|---|---|---|---|---|---|"
+  for m in mu0 mu0.4; do
+    [ -f "$dir14/fit_$m.dat" ] && [ -f "$dir14/incline_summary_$m.dat" ] || continue
+    # The summary's one row first (kept in s[]), then the fit's row; each
+    # file has its own header, so the column map is reset per file.
+    awk 'FNR == 1 { file++; header = 0; delete col }'"$lib"'
+    file == 1 { for (k in col) s[k] = $(col[k]); next }
+    { if (c("at_boundary") == 1) {
+        z = sprintf("∞: on the boundary (free fit 1/ζ = %s; 1/ζ ≤ %.2g, ζ ≥ %.0f at 95%%)",
+                    pm(c("inv_zeta_free"), c("inv_zeta_free_err")), c("inv_zeta_upper95"), c("zeta_lower95"))
+        th = sprintf("0 (≤ %.1f° at 95%%)", c("theta_deg_upper95"))
+      } else {
+        z = sprintf("%s (%s, ≤ %.2g at 95%%)", pm(c("zeta"), c("zeta_err")),
+                    pm(c("inv_zeta"), c("inv_zeta_err")), c("inv_zeta_upper95"))
+        th = pm(c("theta_deg"), c("theta_deg_err")) "°"
+      }
+      printf "| %g | %s | %s | %s | %.1f/%d | %s | %s | %g° / %g° | %.1f error bars (%d points) |\n", c("mu"),
+        pm(c("A"), c("A_err")), pm(c("kappa"), c("kappa_err")), z, c("chi2"), c("dof"),
+        pm(c("s_at_reference"), c("s_at_reference_err")), th,
+        s["highest_stopped_below_deg"], s["lowest_steady_deg"], s["rms_residual"], s["steady_points"] }' \
+      "$dir14/incline_summary_$m.dat" "$dir14/fit_$m.dat"
+  done
+fi
