@@ -300,6 +300,14 @@ int jacobian(const gsl_vector* x, void* ctx, gsl_matrix* J) {
   return GSL_SUCCESS;
 }
 
+// Iteration cap of one fit. Where the branch is nearly straight over the
+// data (paper preset, mu = 0.4: A = 3.4 +- 6.3, kappa = 0.34 +- 0.61) the
+// minimum lies in a long curved A-kappa valley that the trust region walks
+// in small steps: 500 iterations stopped it with a Gauss-Newton decrement of
+// 0.08 (chi2 45); with this cap it converges. Each iteration costs
+// microseconds.
+constexpr std::size_t kMaxIter = 20000;
+
 // One weighted fit with fixed per-point sigma; returns the parameters, the
 // covariance (zero in the row and column of a fixed c) and chi2.
 Raw inner_fit(const StzData& d, const std::vector<double>& sigma, const Raw& start, const CSpec& cs, Mat3& cov,
@@ -322,7 +330,7 @@ Raw inner_fit(const StzData& d, const std::vector<double>& sigma, const Raw& sta
   for (std::size_t j = 0; j < np; ++j) gsl_vector_set(x0, j, start_values[j]);
   int status = gsl_multifit_nlinear_init(x0, &fdf, w);
   int info = 0;
-  if (status == GSL_SUCCESS) status = gsl_multifit_nlinear_driver(500, 1e-10, 1e-10, 1e-10, nullptr, nullptr, &info, w);
+  if (status == GSL_SUCCESS) status = gsl_multifit_nlinear_driver(kMaxIter, 1e-10, 1e-10, 1e-10, nullptr, nullptr, &info, w);
   // GSL returns GSL_EMAXITER when no step lowers the cost any more, on the
   // first iteration (the start, the previous effective-variance solution, is
   // already the minimum) or later (at the minimum to round-off, where the
