@@ -302,3 +302,32 @@ TEST(Stz, ProfileNeedsANonNegativeInverseZeta) {
   const StzFit f = fit_stz(d);
   EXPECT_NEAR(profile_stz(d, f.inv_zeta, f.sigma_eff).chi2, f.chi2, 1e-8 * f.chi2);
 }
+
+// The paper preset's mu = 0.4 shear points (README results, 2026-12-16:
+// sigma/p, gd/sqrt(T), errors rounded to two digits). Their branch is nearly
+// straight, so the minimum lies far along the A-kappa valley (A = 3.4 +- 6.3,
+// kappa = 0.34 +- 0.61 on the unrounded data): a 500-iteration cap stopped
+// the fit there and failed figure 14. It must converge, inside the physical
+// region, with A undetermined by its error.
+TEST(Stz, NearlyStraightBranchConverges) {
+  const double pts[][4] = {
+      {0.6273, 0.0024, 0.6881, 0.0056}, {0.609, 0.0016, 0.6563, 0.0045},  {0.5835, 0.0018, 0.6043, 0.0048},
+      {0.5658, 0.0018, 0.5772, 0.0045}, {0.5381, 0.0016, 0.554, 0.0022},   {0.5091, 0.0017, 0.5126, 0.0028},
+      {0.4619, 0.0015, 0.4563, 0.0018}, {0.4299, 0.0016, 0.4235, 0.0029},  {0.4001, 0.0023, 0.3818, 0.0024},
+      {0.3633, 0.0015, 0.3261, 0.0025}, {0.3224, 0.0017, 0.2549, 0.0024},
+  };
+  StzData d;
+  for (const auto& p : pts) {
+    d.s.push_back(p[0]);
+    d.s_err.push_back(p[1]);
+    d.y.push_back(p[2]);
+    d.y_err.push_back(p[3]);
+  }
+  const StzFit f = fit_stz(d);
+  EXPECT_FALSE(f.at_boundary());
+  EXPECT_GT(f.p.A, 1.0);      // far along the valley: A sinh(kappa s) ~ A kappa s
+  EXPECT_LT(f.p.kappa, 1.0);
+  EXPECT_GT(f.err[0], f.p.A);  // A itself undetermined
+  EXPECT_GT(f.chi2, 30.0);     // 45 on the unrounded data, 8 dof
+  EXPECT_LT(f.chi2, 60.0);
+}
