@@ -30,7 +30,9 @@ if [ -f "$outputs/fig13_alphavspacking/fit_mu0.dat" ]; then
   grep -qE '^α\(ν\), μ = 0, ν ≤ [0-9.]+: α = \([0-9.e-]+ ± [0-9.e-]+\) exp\[\([0-9.]+ ± [0-9.]+\) ν\], χ²/dof = [0-9]+/[0-9]+$' <<<"$tables" ||
     { echo "no alpha fit line"; fail=1; }
 fi
-want_stz=$(ls "$outputs"/fig14_money/fit_mu*.dat 2>/dev/null | wc -l)
+# (a glob, not ls | wc: under pipefail ls would end the script without figure 14)
+fits=$(compgen -G "$outputs/fig14_money/fit_mu*.dat" || true)
+want_stz=$(grep -c . <<<"$fits" || true)
 got_stz=$(grep -cE '^\| (0|0\.4) \| [0-9.]+ ± [0-9.]+ \| [0-9.]+ ± [0-9.]+ \| .* \| [0-9.]+/[0-9]+ \| [0-9.]+ ± [0-9.]+ \| [^|]*°[^|]* \| [0-9]+° / [0-9]+° \| [0-9.]+ error bars \([0-9]+ points\) \|$' <<<"$tables" || true)
 [ "$got_stz" = "$want_stz" ] || { echo "STZ rows: $got_stz, fits: $want_stz"; fail=1; }
 empty=$(mktemp -d)
