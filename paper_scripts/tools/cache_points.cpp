@@ -12,6 +12,7 @@
 //   cache_points --preset paper --threads 2
 //   cache_points --preset paper --list                      # number of points, then one line each
 //   cache_points --preset paper --index 7 --cache /shared/cdrheo-cache
+//   cache_points --preset paper --keys                      # every point's key inputs, one line each
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "app/cross_geometry.hpp"
 #include "app/incline_options.hpp"
 #include "app/incline_store.hpp"
+#include "app/shear_store.hpp"
 #include "app/parallel_points.hpp"
 #include "app/progress.hpp"
 #include "core/cpu_clock.hpp"
@@ -36,6 +38,7 @@ struct Job {
   app::ShearPoint shear;
   app::InclinePoint slope;
   std::string name;
+  std::string key;  // the cache key (inputs and simulation version)
 };
 
 // `figure_point`: the preset's point of figures 2 and 8 (their defaults).
@@ -48,7 +51,7 @@ std::vector<Job> jobs_costliest_first(const app::CrossGeometrySettings& s, const
     if (std::find(keys.begin(), keys.end(), key) != keys.end()) return;
     keys.push_back(key);
     std::snprintf(name, sizeof name, "%s theta=%g mu=%g H=%g", what, p.incline.theta_deg, p.incline.mu, p.pile.H_D);
-    jobs.push_back({true, {}, p, name});
+    jobs.push_back({true, {}, p, name, key});
   };
   add_incline(figure_point, "incline (figures 2, 8)");
   for (bool frictional : {true, false})
@@ -58,7 +61,7 @@ std::vector<Job> jobs_costliest_first(const app::CrossGeometrySettings& s, const
     std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.nu > b.nu; });
     for (const auto& p : pts) {
       std::snprintf(name, sizeof name, "shear nu=%.3f mu=%.2f N=%zu", p.nu, p.shear.mu, p.n);
-      jobs.push_back({false, p, {}, name});
+      jobs.push_back({false, p, {}, name, app::point_key(p)});
     }
   }
   return jobs;
@@ -81,9 +84,12 @@ int main(int argc, char** argv) {
     s.frictional = true;
     app::add_cross_geometry_options(cli, s);
     long index = -1;
-    bool list = false;
+    bool list = false, keys = false;
     cli.add_count("--index", index, -1, "compute only this point, 0-based (see --list); -1: all");
     cli.add_flag("--list", list, "print the number of points and one line per point, run nothing");
+    cli.add_flag("--keys", keys,
+                 "print every point's cache-key inputs (the key without the simulation version), one line each, "
+                 "run nothing");
     cli.parse();
     app::finish_cross_geometry_options(common, s);
     app::InclinePoint figure_point;
@@ -93,6 +99,10 @@ int main(int argc, char** argv) {
     if (list) {
       std::printf("%zu\n", jobs.size());
       for (std::size_t k = 0; k < jobs.size(); ++k) std::printf("# %zu %s\n", k, jobs[k].name.c_str());
+      return 0;
+    }
+    if (keys) {  // comparable across code versions: the inputs alone
+      for (const auto& j : jobs) std::printf("%s\n", j.key.substr(0, j.key.rfind("; simulation=")).c_str());
       return 0;
     }
     if (index >= 0) {
