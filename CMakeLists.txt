@@ -30,15 +30,70 @@ add_custom_target(cdrheo_version ALL
           -P ${CMAKE_SOURCE_DIR}/paper_scripts/version.cmake
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/cdrheo_version.hpp)
 
-file(GLOB_RECURSE CDRHEO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-add_library(cdrheo STATIC ${CDRHEO_SOURCES})
-add_dependencies(cdrheo cdrheo_version)
-target_include_directories(cdrheo PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-target_include_directories(cdrheo SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(cdrheo PUBLIC Eigen3::Eigen GSL::gsl ${HDF5_C_LIBRARIES} Threads::Threads)
+# ---- The layers of src/ (src/layers.txt) ------------------------------------
+# One library per folder, cdrheo_<layer>. Each is compiled against a view of
+# src/ (build/layers/<layer>/) holding links to its own folder and to the
+# layers it may use, directly or through them: an include of any other
+# layer's header does not compile.
+file(STRINGS ${CMAKE_SOURCE_DIR}/src/layers.txt CDRHEO_LAYER_LINES REGEX "^[a-z]")
+set(CDRHEO_LAYERS "")
+set(CDRHEO_SIMULATION_LAYERS "")
+foreach(line IN LISTS CDRHEO_LAYER_LINES)
+  string(REGEX REPLACE "[ \t]+" ";" words "${line}")
+  list(POP_FRONT words layer kind)
+  set(reach "")
+  foreach(dep IN LISTS words)
+    if(NOT dep IN_LIST CDRHEO_LAYERS)
+      message(FATAL_ERROR "src/layers.txt: ${layer} uses ${dep}, which is not a layer declared above it")
+    endif()
+    list(APPEND reach ${dep} ${CDRHEO_REACH_${dep}})
+  endforeach()
+  list(REMOVE_DUPLICATES reach)
+  set(CDRHEO_REACH_${layer} ${reach})
+  list(APPEND CDRHEO_LAYERS ${layer})
+  if(kind STREQUAL "simulation")
+    list(APPEND CDRHEO_SIMULATION_LAYERS ${layer})
+  endif()
+  set(view ${CMAKE_BINARY_DIR}/layers/${layer})
+  file(REMOVE_RECURSE ${view})
+  file(MAKE_DIRECTORY ${view})
+  foreach(l IN LISTS reach ITEMS ${layer})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${l} ${view}/${l} SYMBOLIC)
+  endforeach()
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
+  if(sources)
+    add_library(cdrheo_${layer} STATIC ${sources})
+    target_include_directories(cdrheo_${layer} PRIVATE ${view})
+    foreach(dep IN LISTS words)
+      target_link_libraries(cdrheo_${layer} PUBLIC cdrheo_${dep})
+    endforeach()
+  else()  # header-only
+    add_library(cdrheo_${layer} INTERFACE)
+    foreach(dep IN LISTS words)
+      target_link_libraries(cdrheo_${layer} INTERFACE cdrheo_${dep})
+    endforeach()
+  endif()
+endforeach()
+# What the layers need from outside, where they need it.
+target_link_libraries(cdrheo_core PUBLIC Threads::Threads)
+target_link_libraries(cdrheo_measure PRIVATE Eigen3::Eigen GSL::gsl)
+target_link_libraries(cdrheo_theory PRIVATE GSL::gsl)
+target_include_directories(cdrheo_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_include_directories(cdrheo_io PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(cdrheo_io PUBLIC ${HDF5_C_LIBRARIES})
+add_dependencies(cdrheo_io cdrheo_version)
 if(TARGET CLI11::CLI11)
-  target_link_libraries(cdrheo PUBLIC CLI11::CLI11)
+  target_link_libraries(cdrheo_cli PUBLIC CLI11::CLI11)
 endif()
+# Everything above the layers (figures, tools, benchmarks, tests) may use all of them.
+add_library(cdrheo INTERFACE)
+target_include_directories(cdrheo INTERFACE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(cdrheo INTERFACE cdrheo_figkit cdrheo_report)
+
+# The Siconos fc2d problem format and its adapter to the NLGS: benchmark code.
+add_library(cdrheo_fc2d STATIC ${CMAKE_SOURCE_DIR}/bench/fc2d/fc2d_problem.cpp ${CMAKE_SOURCE_DIR}/bench/fc2d/fc2d_system.cpp)
+target_include_directories(cdrheo_fc2d PUBLIC ${CMAKE_SOURCE_DIR}/bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(cdrheo_fc2d PUBLIC cdrheo_contact)
 
 # One driver per paper figure: figures/NN_name/main.cpp -> executable figNN_name.
 file(GLOB CDRHEO_FIGURE_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/figures/[0-9][0-9]_*)
@@ -60,7 +115,7 @@ file(GLOB CDRHEO_TOOLS ${CMAKE_SOURCE_DIR}/paper_scripts/tools/*.cpp ${CMAKE_SOU
 foreach(src ${CDRHEO_TOOLS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE cdrheo)
+  target_link_libraries(${name} PRIVATE cdrheo cdrheo_fc2d)
 endforeach()
 
 # What `make figures` needs (the drivers, cache_points, the report), without
@@ -71,7 +126,7 @@ enable_testing()
 include(GoogleTest)
 file(GLOB CDRHEO_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/unit/*.cpp)
 add_executable(unit_tests ${CDRHEO_UNIT_TESTS})
-target_link_libraries(unit_tests PRIVATE cdrheo GTest::gtest GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE cdrheo cdrheo_fc2d GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE CDRHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                               CDRHEO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -11,10 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/incline_sweep.hpp"
-#include "app/number_list.hpp"
-#include "core/error.hpp"
+#include "study/angle_sweeps.hpp"
+#include "cli/cli.hpp"
+#include "store/incline_sweep.hpp"
+#include "cli/number_list.hpp"
+#include "base/error.hpp"
 
 using namespace cdrheo;
 
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
     if (pts.size() < 2) throw Error("--heights: give at least two heights");
     std::ofstream out(table);  // opened before the runs: an unwritable path fails at once
     if (!out) throw Error("cannot write the table '" + table + "'");
-    const app::InclineSweepOutcome o = app::run_incline_points(pts, s, "height");
+    const app::InclineSweepOutcome o = app::run_incline_points(pts, {s.cache_dir, s.threads, s.quiet, "height"});
 
     out << "# incline height independence: theta = " << theta << " deg, mu = " << mu << ", Lx = " << s.base.pile.Lx_D
         << " <D>, dt = " << s.base.incline.dt << ", t_avg = " << s.base.t_avg << ", bulk margin "

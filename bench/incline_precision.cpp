@@ -15,13 +15,13 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/incline_options.hpp"
-#include "app/incline_point.hpp"
-#include "app/number_list.hpp"
-#include "app/output_dir.hpp"
-#include "core/cpu_clock.hpp"
-#include "core/error.hpp"
+#include "cli/cli.hpp"
+#include "study/incline_options.hpp"
+#include "run/incline_point.hpp"
+#include "cli/number_list.hpp"
+#include "cli/output_dir.hpp"
+#include "base/cpu_clock.hpp"
+#include "base/error.hpp"
 #include "io/provenance.hpp"
 #include "measure/work_precision.hpp"
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/cli.hpp"
-#include "app/shear_options.hpp"
+#include "cli/cli.hpp"
+#include "study/shear_options.hpp"
 #include "scene/packing.hpp"
 #include "scene/simple_shear.hpp"
 

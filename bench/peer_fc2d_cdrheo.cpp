@@ -25,12 +25,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/cli.hpp"
-#include "contact/fc2d_system.hpp"
+#include "cli/cli.hpp"
+#include "fc2d/fc2d_system.hpp"
 #include "contact/natural_map_error.hpp"
 #include "contact/nlgs.hpp"
-#include "core/error.hpp"
-#include "io/fc2d_problem.hpp"
+#include "base/error.hpp"
+#include "fc2d/fc2d_problem.hpp"
 
 using namespace cdrheo;
 

@@ -10,11 +10,11 @@
 #include <sys/utsname.h>
 #include <thread>
 
-#include "app/cli.hpp"
-#include "app/output_dir.hpp"
-#include "app/shear_options.hpp"
-#include "app/shear_point.hpp"
-#include "core/error.hpp"
+#include "cli/cli.hpp"
+#include "cli/output_dir.hpp"
+#include "study/shear_options.hpp"
+#include "run/shear_point.hpp"
+#include "base/error.hpp"
 #include "io/provenance.hpp"
 
 using namespace cdrheo;

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "core/error.hpp"
+#include "cli/cli.hpp"
+#include "base/error.hpp"
 #include "io/h5file.hpp"
 #include "io/provenance.hpp"
 

@@ -24,13 +24,13 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/number_list.hpp"
-#include "app/output_dir.hpp"
-#include "app/shear_options.hpp"
-#include "app/shear_point.hpp"
-#include "core/cpu_clock.hpp"
-#include "core/error.hpp"
+#include "cli/cli.hpp"
+#include "cli/number_list.hpp"
+#include "cli/output_dir.hpp"
+#include "study/shear_options.hpp"
+#include "run/shear_point.hpp"
+#include "base/cpu_clock.hpp"
+#include "base/error.hpp"
 #include "io/provenance.hpp"
 #include "measure/work_precision.hpp"
 

@@ -104,11 +104,14 @@ if(CDRHEO_BASH)
   add_test(NAME cli_help COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/cli/check_help.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(cli_help PROPERTIES LABELS cli TIMEOUT 120)
 endif()
-# The cache key (simulation version) leaves out only code that cannot affect a point.
+# The layers of src/layers.txt: no include against their direction, and a
+# simulation layer (hashed into the cache key) uses simulation layers only;
+# the selftest plants a breach in a copy and requires it to be reported.
 if(CDRHEO_BASH)
-  add_test(NAME analysis_sources
-           COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/sources/check_analysis_sources.sh ${CMAKE_SOURCE_DIR})
-  set_tests_properties(analysis_sources PROPERTIES LABELS unit TIMEOUT 60)
+  add_test(NAME layers COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/sources/check_layers.sh ${CMAKE_SOURCE_DIR})
+  add_test(NAME layers_selftest
+           COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/sources/check_layers.sh --selftest ${CMAKE_SOURCE_DIR})
+  set_tests_properties(layers layers_selftest PROPERTIES LABELS unit TIMEOUT 60)
 endif()
 # make figures' runner: a failing driver is marked, the others still run.
 if(TARGET report AND CDRHEO_BASH)

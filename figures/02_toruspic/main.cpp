@@ -14,10 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/figure_output.hpp"
-#include "app/incline_figure.hpp"
-#include "core/error.hpp"
+#include "store/incline_record.hpp"
+#include "cli/cli.hpp"
+#include "figkit/figure_output.hpp"
+#include "figkit/incline_figure.hpp"
+#include "base/error.hpp"
 #include "io/table.hpp"
 #include "measure/profiles.hpp"
 

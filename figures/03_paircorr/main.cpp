@@ -11,11 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/figure_output.hpp"
-#include "app/sweep_output.hpp"
-#include "app/sweeps.hpp"
-#include "core/error.hpp"
+#include "store/shear_record.hpp"
+#include "cli/cli.hpp"
+#include "figkit/figure_output.hpp"
+#include "figkit/density_sweep_output.hpp"
+#include "study/density_sweeps.hpp"
+#include "base/error.hpp"
 #include "io/table.hpp"
 #include "measure/pair_correlation.hpp"
 

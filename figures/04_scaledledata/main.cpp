@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/cli.hpp"
-#include "app/figure_output.hpp"
-#include "app/shear_options.hpp"
-#include "app/shear_point.hpp"
+#include "figkit/shear_tables.hpp"
+#include "store/shear_record.hpp"
+#include "cli/cli.hpp"
+#include "figkit/figure_output.hpp"
+#include "study/shear_options.hpp"
+#include "run/shear_point.hpp"
 #include "io/table.hpp"
 
 using namespace cdrheo;

@@ -2,7 +2,7 @@
 // gamma_dot/sqrt(T) and T/p versus strain at nu = 0.8, mu = 0. The paper:
 // steady by a strain of about 0.5; sigma/p and T/p fluctuate much more than
 // gamma_dot/sqrt(T).
-#include "app/shear_figure.hpp"
+#include "figkit/shear_figure.hpp"
 
 int main(int argc, char** argv) {
   return cdrheo::app::run_main("fig05_soverpandeoversqrtTvsshear", argc, argv, [](cdrheo::app::Cli& cli) {

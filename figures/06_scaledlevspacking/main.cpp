@@ -2,7 +2,7 @@
 // versus packing fraction, mu = 0. The paper: little change at low nu, a
 // large increase above nu = 0.75 where the growth turns faster than
 // exponential.
-#include "app/sweep_figure.hpp"
+#include "figkit/sweep_figure.hpp"
 
 int main(int argc, char** argv) {
   return cdrheo::app::run_main("fig06_scaledlevspacking", argc, argv, [](cdrheo::app::Cli& cli) {

@@ -2,7 +2,7 @@
 // N1 = (Sigma_xx - Sigma_yy) / (2p) versus packing fraction, mu = 0. The
 // paper: N1 > 0 at all densities (amorphous, no crystallisation) and
 // decaying, quickly after nu = 0.75.
-#include "app/sweep_figure.hpp"
+#include "figkit/sweep_figure.hpp"
 
 int main(int argc, char** argv) {
   return cdrheo::app::run_main("fig07_firstnormalstress", argc, argv, [](cdrheo::app::Cli& cli) {

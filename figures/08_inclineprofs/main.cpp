@@ -16,9 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/figure_output.hpp"
-#include "app/incline_figure.hpp"
+#include "figkit/incline_tables.hpp"
+#include "store/incline_record.hpp"
+#include "cli/cli.hpp"
+#include "figkit/figure_output.hpp"
+#include "figkit/incline_figure.hpp"
 #include "io/table.hpp"
 
 using namespace cdrheo;

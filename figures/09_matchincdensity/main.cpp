@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/cross_geometry.hpp"
-#include "app/curve_distance.hpp"
-#include "app/figure_output.hpp"
+#include "cli/cli.hpp"
+#include "figkit/cross_geometry_figure.hpp"
+#include "analysis/curve_distance.hpp"
+#include "figkit/figure_output.hpp"
 #include "io/table.hpp"
 
 using namespace cdrheo;

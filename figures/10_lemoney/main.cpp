@@ -3,9 +3,9 @@
 // only), frictionless (open) and mu = 0.4 (filled). The paper: both
 // geometries fall on one curve per friction, that of a yield-stress fluid
 // (linear at large gd/sqrt(T), a yield value of sigma/p as gd/sqrt(T) -> 0).
-#include "app/cli.hpp"
-#include "app/cross_geometry.hpp"
-#include "app/figure_output.hpp"
+#include "cli/cli.hpp"
+#include "figkit/cross_geometry_figure.hpp"
+#include "figkit/figure_output.hpp"
 
 using namespace cdrheo;
 

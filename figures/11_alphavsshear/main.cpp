@@ -2,7 +2,7 @@
 // phi dT/dt = sigma gamma_dot - alpha T^{3/2} / <R> versus strain at nu = 0.8,
 // mu = 0. The paper: alpha varies at first and is constant after a strain of
 // about 0.04. Rows every 5 steps resolve that transient.
-#include "app/shear_figure.hpp"
+#include "figkit/shear_figure.hpp"
 
 int main(int argc, char** argv) {
   return cdrheo::app::run_main("fig11_alphavsshear", argc, argv, [](cdrheo::app::Cli& cli) {

@@ -39,11 +39,12 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/snapshot_point.hpp"
-#include "app/figure_output.hpp"
-#include "app/sweeps.hpp"
-#include "core/error.hpp"
+#include "store/shear_record.hpp"
+#include "cli/cli.hpp"
+#include "store/snapshot_point.hpp"
+#include "figkit/figure_output.hpp"
+#include "study/density_sweeps.hpp"
+#include "base/error.hpp"
 #include "io/table.hpp"
 #include "measure/clusters.hpp"
 #include "measure/d2min.hpp"

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/alpha_fit.hpp"
-#include "app/sweep_figure.hpp"
-#include "app/sweep_output.hpp"
+#include "analysis/alpha_fit.hpp"
+#include "figkit/sweep_figure.hpp"
+#include "figkit/density_sweep_output.hpp"
 #include "io/table.hpp"
 #include "theory/exponential_fit.hpp"
 

@@ -9,11 +9,12 @@
 // energy-balance closure: T/p predicted with alpha(nu) of figure 13 (second plot).
 #include <cstdio>
 
-#include "app/alpha_fit.hpp"
-#include "app/cross_geometry.hpp"
-#include "app/stz_analysis.hpp"
-#include "app/sweep_figure.hpp"
-#include "core/error.hpp"
+#include "figkit/stz_output.hpp"
+#include "analysis/alpha_fit.hpp"
+#include "figkit/cross_geometry_figure.hpp"
+#include "analysis/stz_analysis.hpp"
+#include "figkit/sweep_figure.hpp"
+#include "base/error.hpp"
 
 using namespace cdrheo;
 

@@ -19,15 +19,16 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/cross_geometry.hpp"
-#include "app/incline_options.hpp"
-#include "app/incline_store.hpp"
-#include "app/shear_store.hpp"
-#include "app/parallel_points.hpp"
-#include "app/progress.hpp"
-#include "core/cpu_clock.hpp"
-#include "core/error.hpp"
+#include "study/presets.hpp"
+#include "cli/cli.hpp"
+#include "figkit/cross_geometry_figure.hpp"
+#include "study/incline_options.hpp"
+#include "store/incline_record.hpp"
+#include "store/shear_record.hpp"
+#include "run/parallel_points.hpp"
+#include "io/progress.hpp"
+#include "base/cpu_clock.hpp"
+#include "base/error.hpp"
 
 using namespace cdrheo;
 

@@ -5,7 +5,7 @@
 #include <exception>
 #include <string>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "io/golden.hpp"
 
 namespace {

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
-#include "app/cli.hpp"
-#include "core/error.hpp"
+#include "cli/cli.hpp"
+#include "base/error.hpp"
 #include "report/h5_layout.hpp"
 
 int main(int argc, char** argv) {

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "app/cli.hpp"
+#include "cli/cli.hpp"
 #include "report/report_page.hpp"
 
 int main(int argc, char** argv) {

@@ -6,10 +6,10 @@
 //   shear_sweep_point --preset paper --sweep mu0 --index 3 --cache /shared/cdrheo-cache
 #include <cstdio>
 
-#include "app/cli.hpp"
-#include "app/shear_sweep.hpp"
-#include "app/sweeps.hpp"
-#include "core/error.hpp"
+#include "cli/cli.hpp"
+#include "store/shear_sweep.hpp"
+#include "study/density_sweeps.hpp"
+#include "base/error.hpp"
 
 using namespace cdrheo;
 

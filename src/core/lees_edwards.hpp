@@ -1,5 +1,5 @@
 #pragma once
-// Lees-Edwards square cell, done once (STYLE.md): every piece of code that
+// Lees-Edwards square cell, done once: every piece of code that
 // needs a pair separation or the flow velocity across the boundary calls
 // this class.
 //

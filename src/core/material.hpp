@@ -1,5 +1,5 @@
 #pragma once
-// The paper's material (DESIGN.md section 1): radii uniform in
+// The paper's material (docs/conventions.md): radii uniform in
 // [<R>(1 - w/2), <R>(1 + w/2)], <R> = 0.7, w = 0.5; mass 4 R^2 (mass density
 // phi = 4 nu / pi); moment of inertia m R^2 / 2.
 #include "core/grains.hpp"

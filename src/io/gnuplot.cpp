@@ -11,7 +11,7 @@
 #include <system_error>
 #include <vector>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 
 extern char** environ;
 

@@ -16,7 +16,7 @@
 #include <unordered_map>
 
 #include "cdrheo_version.hpp"
-#include "core/error.hpp"
+#include "base/error.hpp"
 
 namespace cdrheo::io {
 

@@ -7,7 +7,7 @@
 #include <numeric>
 #include <string>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "core/rng.hpp"
 
 namespace cdrheo::measure {

@@ -7,7 +7,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 
 namespace cdrheo::measure {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Non-affine displacement D^2_min per grain (Falk & Langer 1998; paper
-// Section V.B.2, DESIGN.md section 5), and the mirror x -> -x that turns a
+// Section V.B.2; docs/conventions.md), and the mirror x -> -x that turns a
 // positive shear of a configuration into a negative shear of the original
 // (the engine only shears with gamma_dot > 0).
 //

@@ -1,6 +1,6 @@
 #pragma once
 // Read-only measurements on the grain and contact state (HOOMD "computes").
-// Conventions (DESIGN.md section 5): compression positive,
+// Conventions (docs/conventions.md): compression positive,
 //   Sigma = (1/A) [ sum_i m_i v~_i (x) v~_i + sum_c l_c (x) f_c ],
 // l_c = x_j - x_i (image-aware), f_c = force of i on j = impulse / dt.
 #include "contact/contact_set.hpp"

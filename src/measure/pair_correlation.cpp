@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 
 namespace cdrheo::measure {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <numbers>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 
 namespace cdrheo::measure {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Height profiles of a flow periodic in x (the incline), in horizontal slabs
-// [y0 + s h, y0 + (s+1) h), s = 0 .. n-1 (DESIGN.md section 4).
+// [y0 + s h, y0 + (s+1) h), s = 0 .. n-1 (docs/conventions.md).
 //
 // What a slab collects per sample, and why:
 //  - packing fraction: the exact area of every disk inside the slab (circle

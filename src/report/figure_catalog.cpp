@@ -5,7 +5,7 @@
 #include <fstream>
 #include <set>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 
 namespace cdrheo::report {
 namespace {

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <set>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "io/h5file.hpp"
 
 namespace cdrheo::report {

@@ -11,7 +11,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "io/gnuplot.hpp"
 #include "io/provenance.hpp"
 #include "report/figure_catalog.hpp"

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <map>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "io/table.hpp"
 #include "report/html.hpp"
 

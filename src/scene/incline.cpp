@@ -6,7 +6,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "core/rng.hpp"
 
 namespace cdrheo {
@@ -77,11 +77,12 @@ void Incline::set_tol(double tol) {
 
 void Incline::step() {
   last_ = InclineStepReport{};
+  if (observer_.start) observer_.start(*this);
   update_contacts();
   free_flight();
   apply_impulses(c_, g_, frictional());  // warm start
   solve();
-  if (observer_) observer_(*this);
+  if (observer_.solved) observer_.solved(*this);
   integrate();
   ++steps_;
   time_ += p_.dt;

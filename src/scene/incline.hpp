@@ -1,5 +1,5 @@
 #pragma once
-// Flow down a rough incline (DESIGN.md section 4), integrated by Contact
+// Flow down a rough incline (docs/conventions.md), integrated by Contact
 // Dynamics. The frame is the incline's: x along the base (periodic, width
 // Lx, PeriodicStrip), y normal to it; gravity g (sin theta, -cos theta).
 // The base is a row of FIXED grains (inv_m = inv_I = 0, zero velocity)
@@ -18,8 +18,9 @@
 //   2. free_flight      v += dt g for the mobile grains (exact: no other force)
 //   3. warm_start       last step's impulses of persisting contacts
 //   4. solve            NLGS (src/contact/nlgs.hpp, unchanged)
-//   5. observe          optional observer: positions at the start of the step,
-//                       this step's impulses and end-of-step velocities
+//   5. observe          the observer's `solved` (scene/step_observer.hpp):
+//                       start-of-step positions, this step's impulses and
+//                       end-of-step velocities
 //   6. integrate        x += dt v, wrap in x
 // mu = 0 takes the frictionless path: no tangential impulse, no rotation.
 #include <cstdint>
@@ -32,6 +33,7 @@
 #include "core/grains.hpp"
 #include "core/material.hpp"
 #include "core/periodic_strip.hpp"
+#include "scene/step_observer.hpp"
 
 namespace cdrheo {
 
@@ -71,10 +73,8 @@ class Incline {
 
   void step();
 
-  // Called in stage 5 of every step (empty: none). See the header comment
-  // for which state it sees.
-  using Observer = std::function<void(const Incline&)>;
-  void set_observer(Observer obs) { observer_ = std::move(obs); }
+  // Called at the start of every step and in stage 5 (empty: none).
+  void set_observer(StepObserver<Incline> obs) { observer_ = std::move(obs); }
 
   const InclineParams& params() const { return p_; }
   const Grains& grains() const { return g_; }
@@ -122,7 +122,7 @@ class Incline {
   std::int64_t steps_ = 0;
   double time_ = 0.0;
   InclineStepReport last_;
-  Observer observer_;
+  StepObserver<Incline> observer_;
 };
 
 // ---- Building a pile ---------------------------------------------------------

@@ -8,7 +8,7 @@
 #include "contact/contact_set.hpp"
 #include "contact/nlgs.hpp"
 #include "contact/verlet_list.hpp"
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "core/rng.hpp"
 
 namespace cdrheo {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "core/material.hpp"
 #include "contact/stripes.hpp"
 #include "core/grain_order.hpp"
@@ -32,7 +32,7 @@ double SimpleShear::packing_fraction() const { return total_disk_area(g_) / cell
 
 void SimpleShear::step() {
   last_ = StepReport{};
-  if (want_stress_) kin_ = kinetic_stress(g_, cell_.area());
+  if (observer_.start) observer_.start(*this);
   if (want_energy_) last_.sllod_work = 0.0;
   update_contacts();
   free_flight();
@@ -40,7 +40,7 @@ void SimpleShear::step() {
   apply_impulses(c_, g_, frictional());  // warm start
   solve();
   if (want_energy_) energy_ledger();
-  if (want_stress_) con_ = contact_stress(c_, dt_, cell_.area(), frictional());
+  if (observer_.solved) observer_.solved(*this);
   integrate();
   ++steps_;
 }

@@ -8,10 +8,11 @@
 //   3. warm_start        apply last step's impulses of persisting contacts
 //   4. solve             NLGS to the relative tolerance, sweeps counted
 //   5. integrate         x += dt (v~ + gamma_dot y x_hat), wrap, offset
-//   6. observe           only what was asked for (stress, energy ledger)
+//   6. observe           the energy ledger if asked for; the observer
+//                        (scene/step_observer.hpp) at the start and after the solve
 // The time step is given as a strain increment h = dt * gamma_dot, so that
 // changing gamma_dot changes nothing dimensionless; for gamma_dot a power of
-// two the run is bit-identical after scaling (tests/unit/test_invariance.cpp).
+// two the run is bit-identical after scaling (tests/unit/test_shear_physics.cpp).
 #include <cstdint>
 #include <memory>
 
@@ -22,7 +23,7 @@
 #include "core/grains.hpp"
 #include "core/lees_edwards.hpp"
 #include "core/worker_pool.hpp"
-#include "measure/mechanics.hpp"
+#include "scene/step_observer.hpp"
 
 namespace cdrheo {
 
@@ -76,9 +77,10 @@ class SimpleShear {
   // Replaces the dynamical state; the parameters stay those of the constructor.
   void load_state(const ShearState& s);
 
-  // Observers: cheap switches so a driver pays only for what it asks for.
-  void enable_stress(bool on) { want_stress_ = on; }
+  // The energy ledger of StepReport: a cheap switch, off by default.
   void enable_energy(bool on) { want_energy_ = on; }
+  // Called at the start of every step and after its solve (empty: none).
+  void set_observer(StepObserver<SimpleShear> obs) { observer_ = std::move(obs); }
 
   const ShearParams& params() const { return p_; }
   // The grains in the solver's spatial order, which changes at list rebuilds
@@ -96,11 +98,6 @@ class SimpleShear {
   std::int64_t steps() const { return steps_; }
   double strain() const { return static_cast<double>(steps_) * p_.dstrain; }
   double packing_fraction() const;
-
-  // Stress of the last step: kinetic part at the start-of-step velocities
-  // (the ones the SLLOD work used), contact part from the step's impulses.
-  const Tensor2& kinetic_stress_last() const { return kin_; }
-  const Tensor2& contact_stress_last() const { return con_; }
 
  private:
   void update_contacts();
@@ -122,9 +119,9 @@ class SimpleShear {
   SolverParams solver_;
   double dt_;
   std::int64_t steps_ = 0;
-  bool want_stress_ = false, want_energy_ = false;
+  bool want_energy_ = false;
+  StepObserver<SimpleShear> observer_;
   StepReport last_;
-  Tensor2 kin_, con_;
   std::vector<double> un_free_, ut_free_, un_end_, ut_end_;
 };
 

@@ -13,7 +13,7 @@
 #include <limits>
 #include <string>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 
 namespace cdrheo::theory {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Steady-state STZ theory for granular flow (paper Section V, DESIGN.md 6).
+// Steady-state STZ theory for granular flow (paper Section V; docs/conventions.md).
 // On the flowing branch (Lambda = 1, Delta = p / (zeta sigma)), with
 // s = sigma/p and y = gd/sqrt(T):
 //   y = f(s) = A [ sinh(kappa s) - cosh(kappa s) / (zeta s) ].

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 
 namespace {
 

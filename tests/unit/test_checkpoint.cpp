@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/checkpoint.hpp"
-#include "app/shear_point.hpp"
-#include "app/shear_store.hpp"
+#include "run/checkpoint.hpp"
+#include "run/shear_point.hpp"
+#include "store/shear_record.hpp"
 #include "scene/packing.hpp"
 
 using namespace cdrheo;

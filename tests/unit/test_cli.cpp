@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/output_dir.hpp"
-#include "app/progress.hpp"
-#include "core/error.hpp"
+#include "cli/cli.hpp"
+#include "cli/output_dir.hpp"
+#include "io/progress.hpp"
+#include "base/error.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <numeric>
 #include <vector>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "core/grains.hpp"
 #include "core/lees_edwards.hpp"
 #include "core/material.hpp"

@@ -9,11 +9,11 @@
 #include <fstream>
 #include <string>
 
-#include "contact/fc2d_system.hpp"
+#include "fc2d/fc2d_system.hpp"
 #include "contact/natural_map_error.hpp"
 #include "contact/nlgs.hpp"
-#include "core/error.hpp"
-#include "io/fc2d_problem.hpp"
+#include "base/error.hpp"
+#include "fc2d/fc2d_problem.hpp"
 
 namespace fs = std::filesystem;
 using namespace cdrheo;

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "test_files.hpp"
 
 namespace {

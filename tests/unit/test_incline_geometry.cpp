@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "contact/verlet_list.hpp"
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "core/lees_edwards.hpp"
 #include "core/material.hpp"
 #include "core/periodic_strip.hpp"

@@ -1,4 +1,4 @@
-// Physics of the incline scene (scene/incline.hpp, app/incline_point.hpp) on
+// Physics of the incline scene (scene/incline.hpp, run/incline_point.hpp) on
 // small piles: exact free fall, fixed grains that never move, the exact
 // momentum balance of the slab stresses (static and flowing), sigma/p =
 // tan(theta) and p = weight above in the bulk of a steady flow, a pile below
@@ -11,8 +11,8 @@
 #include <numbers>
 #include <vector>
 
-#include "app/incline_point.hpp"
-#include "core/error.hpp"
+#include "run/incline_point.hpp"
+#include "base/error.hpp"
 #include "core/material.hpp"
 #include "measure/profiles.hpp"
 #include "scene/incline.hpp"
@@ -121,9 +121,9 @@ TEST(InclineStatic, GrainOnAFixedGrainCarriesItsWeight) {
   G.h = 0.35;
   G.n = 4;
   cdrheo::measure::ProfileSums S(G, 10.0);
-  sim.set_observer([&](const Incline& s) {
-    cdrheo::measure::accumulate_profiles(S, s.grains(), s.contacts(), s.dt(), false);
-  });
+  sim.set_observer({.start = {}, .solved = [&](const Incline& s) {
+                       cdrheo::measure::accumulate_profiles(S, s.grains(), s.contacts(), s.dt(), false);
+                     }});
   for (int k = 0; k < 200; ++k) sim.step();
   EXPECT_EQ(sim.grains().x[0], 5.0);
   EXPECT_EQ(sim.grains().y[0], 0.0);
@@ -191,9 +191,9 @@ TEST(InclineBalance, SlabMomentumBalanceClosesInAnyFlow) {
   G.h = 1.4;
   G.n = 7;  // up to 7 <D>, below the surface near 8 <D>
   cdrheo::measure::ProfileSums S(G, sim.strip().Lx());
-  sim.set_observer([&](const Incline& s) {
-    cdrheo::measure::accumulate_profiles(S, s.grains(), s.contacts(), s.dt(), false);
-  });
+  sim.set_observer({.start = {}, .solved = [&](const Incline& s) {
+                       cdrheo::measure::accumulate_profiles(S, s.grains(), s.contacts(), s.dt(), false);
+                     }});
   std::vector<double> px0, py0, px1, py1;
   window_momentum(sim, G, px0, py0);
   const double t0 = sim.time();

@@ -9,7 +9,7 @@
 #include <numbers>
 #include <vector>
 
-#include "app/incline_point.hpp"
+#include "run/incline_point.hpp"
 #include "contact/contact_set.hpp"
 #include "core/grains.hpp"
 #include "core/material.hpp"

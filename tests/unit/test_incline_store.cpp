@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "app/incline_store.hpp"
-#include "core/error.hpp"
+#include "store/incline_record.hpp"
+#include "base/error.hpp"
 #include "core/material.hpp"
 #include "test_files.hpp"
 

@@ -8,9 +8,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/curve_distance.hpp"
-#include "app/incline_sweep.hpp"
-#include "core/error.hpp"
+#include "figkit/angle_sweep_output.hpp"
+#include "study/angle_sweeps.hpp"
+#include "study/presets.hpp"
+#include "analysis/curve_distance.hpp"
+#include "store/incline_sweep.hpp"
+#include "base/error.hpp"
 #include "io/table.hpp"
 #include "test_files.hpp"
 
@@ -89,12 +92,12 @@ TEST(InclineSweep, CachedAndThreadCountIndependent) {
     p.insert(p.end(), f.begin(), f.end());
     return p;
   }();
-  const auto first = app::run_incline_points(pts, s1, "t");
+  const auto first = app::run_incline_points(pts, {s1.cache_dir, s1.threads, s1.quiet, "t"});
   EXPECT_EQ(first.computed, 2);
-  const auto again = app::run_incline_points(pts, s1, "t");
+  const auto again = app::run_incline_points(pts, {s1.cache_dir, s1.threads, s1.quiet, "t"});
   EXPECT_EQ(again.cached, 2);
   EXPECT_EQ(again.computed, 0);
-  const auto two = app::run_incline_points(pts, s2, "t");
+  const auto two = app::run_incline_points(pts, {s2.cache_dir, s2.threads, s2.quiet, "t"});
   ASSERT_EQ(two.points.size(), 2u);
   for (std::size_t k = 0; k < 2; ++k) {
     expect_same(first.points[k], again.points[k]);
@@ -103,7 +106,7 @@ TEST(InclineSweep, CachedAndThreadCountIndependent) {
   }
   // Another input is another file.
   s1.base.t_avg = 24;
-  EXPECT_NE(app::run_incline_points(app::angle_sweep(s1, false), s1, "t").points[0].cache_file,
+  EXPECT_NE(app::run_incline_points(app::angle_sweep(s1, false), {s1.cache_dir, s1.threads, s1.quiet, "t"}).points[0].cache_file,
             first.points[0].cache_file);
   fs::remove_all(a);
   fs::remove_all(b);
@@ -127,7 +130,7 @@ TEST(InclineSweep, BadAngleListsAreErrors) {
 // A steady flow whose solver hit the sweep cap on 1.5% of the steps (as the
 // paper preset's 16 deg, mu = 0.4 pile did) or whose overlaps grew keeps its
 // bulk values in the table but is not steady for the figures: the shear
-// sweeps' rule (app/solver_trust.hpp).
+// sweeps' rule (run/solver_trust.hpp).
 TEST(InclineSweep, UntrustedSteadyFlowIsKeptButNotCompared) {
   auto steady_point = [](double theta, double capped, double overlap) {
     app::InclineSweepPoint p;

@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "io/gnuplot.hpp"
 #include "io/h5file.hpp"
 #include "io/table.hpp"

@@ -1,4 +1,4 @@
-// Lees-Edwards geometry (DESIGN.md section 3) and its use by SimpleShear.
+// Lees-Edwards geometry (docs/conventions.md) and its use by SimpleShear.
 // Convention: primitive cell [-L/2, L/2)^2, the image above (y + L) is
 // shifted by +offset in x and moves at +gamma_dot L in x. So for i near the
 // top and j near the bottom, j's nearest image is the one above:

@@ -1,5 +1,5 @@
 // The NLGS local solver on hand-built two- and three-disk problems
-// (DESIGN.md section 2). Every expected number is computed by hand from the
+// (docs/conventions.md). Every expected number is computed by hand from the
 // conventions: n from i to j, t = (-ny, nx), P_n, P_t exerted by i on j
 // (j receives +P, i receives -P), torque on both disks -R P_t.
 //

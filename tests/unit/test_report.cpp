@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "io/h5file.hpp"
 #include "report/figure_catalog.hpp"
 #include "report/figure_run.hpp"

@@ -1,6 +1,6 @@
 // Physics of the sheared hard-disk cell on small systems: hard-disk scale
 // invariance, the energy ledger, non-interpenetration, momentum, packing
-// generation and the frictionless path (DESIGN.md sections 2, 3 and 5).
+// generation and the frictionless path (docs/conventions.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "app/shear_point.hpp"
-#include "core/cpu_clock.hpp"
-#include "core/error.hpp"
+#include "run/shear_point.hpp"
+#include "base/cpu_clock.hpp"
+#include "base/error.hpp"
 #include "core/grains.hpp"
 #include "core/material.hpp"
 #include "measure/mechanics.hpp"
@@ -37,11 +37,26 @@ SimpleShear make_sim(std::size_t n, double nu, double mu, double gd, double dstr
   return SimpleShear(p, std::move(pk.grains), pk.cell);
 }
 
-Tensor2 total_stress(const SimpleShear& s) {
-  Tensor2 t = s.kinetic_stress_last();
-  t += s.contact_stress_last();
-  return t;
-}
+// The stress of the last step as the shear sampler takes it: kinetic part at
+// the start-of-step velocities, contact part from the step's impulses.
+class StressProbe {
+ public:
+  explicit StressProbe(SimpleShear& s) {
+    s.set_observer({[this](const SimpleShear& x) { kin_ = cdrheo::kinetic_stress(x.grains(), x.cell().area()); },
+                    [this](const SimpleShear& x) {
+                      con_ = cdrheo::contact_stress(x.contacts(), x.dt(), x.cell().area(), x.frictional());
+                    }});
+  }
+  StressProbe(const StressProbe&) = delete;  // the scene's observer points at this one
+  Tensor2 total() const {
+    Tensor2 t = kin_;
+    t += con_;
+    return t;
+  }
+
+ private:
+  Tensor2 kin_, con_;
+};
 
 double rel(double a, double b) {
   const double s = std::max(std::abs(a), std::abs(b));
@@ -59,13 +74,12 @@ TEST(ShearPhysics, PowerOfTwoRatesAreBitIdentical) {
     SCOPED_TRACE(testing::Message() << "mu = " << mu);
     SimpleShear a = make_sim(100, 0.8, mu, ga, 1e-3);
     SimpleShear b = make_sim(100, 0.8, mu, gb, 1e-3);
-    a.enable_stress(true);
-    b.enable_stress(true);
+    const StressProbe stress_a(a), stress_b(b);
     long active = 0;
     for (int k = 0; k < 500; ++k) {
       a.step();
       b.step();
-      const Tensor2 sa = total_stress(a), sb = total_stress(b);
+      const Tensor2 sa = stress_a.total(), sb = stress_b.total();
       ASSERT_EQ(sa.pressure() / (ga * ga), sb.pressure() / (gb * gb)) << "step " << k;
       ASSERT_EQ(sa.shear_stress() / (ga * ga), sb.shear_stress() / (gb * gb)) << "step " << k;
       const double Ta = cdrheo::granular_temperature(a.grains(), a.frictional());
@@ -81,8 +95,7 @@ TEST(ShearPhysics, PowerOfTwoRatesAreBitIdentical) {
 }
 
 // gamma_dot = 1e-2 and 1e2 (ratio not a power of two): agreement to
-// round-off at the start, drifting apart only through chaos (DESIGN.md
-// section 2). The drift is fast: a position difference dx enters the
+// round-off at the start, drifting apart only through chaos. The drift is fast: a position difference dx enters the
 // impulses as dx / dt, i.e. amplified by 1/dstrain = 1000 relative to the
 // affine velocities, and the dense frictional state (p/gd^2 ~ 1e3-1e6, near
 // or above frictional jamming) is strongly chaotic.
@@ -106,13 +119,12 @@ TEST(ShearPhysics, DecimalRatesAgreeToRoundOffEarly) {
     SCOPED_TRACE(testing::Message() << "mu = " << win.mu);
     SimpleShear a = make_sim(100, 0.8, win.mu, ga, 1e-3);
     SimpleShear b = make_sim(100, 0.8, win.mu, gb, 1e-3);
-    a.enable_stress(true);
-    b.enable_stress(true);
+    const StressProbe stress_a(a), stress_b(b);
     double worst_p = 0, worst_s = 0, worst_T = 0;
     for (int k = 0; k < win.loose_steps; ++k) {
       a.step();
       b.step();
-      const Tensor2 sa = total_stress(a), sb = total_stress(b);
+      const Tensor2 sa = stress_a.total(), sb = stress_b.total();
       const double pa = sa.pressure() / (ga * ga), pb = sb.pressure() / (gb * gb);
       ASSERT_GT(pa, 0.0);
       worst_p = std::max(worst_p, rel(pa, pb));
@@ -171,7 +183,7 @@ TEST(ShearPhysics, EnergyClosure) {
     p.max_sweeps = 50000;
     SimpleShear s(p, std::move(pk.grains), pk.cell);
     s.enable_energy(true);
-    s.enable_stress(true);
+    const StressProbe stress(s);
     const bool rot = s.frictional();
     const double ke0 = cdrheo::kinetic_energy(s.grains(), rot);
     double in = 0, diss = 0, stress_in = 0, worst_step = 0, worst_vs_in = 0, min_diss = 1e300;
@@ -183,7 +195,7 @@ TEST(ShearPhysics, EnergyClosure) {
       const double step_in = r.sllod_work + r.affine_work;
       in += step_in;
       diss += r.dissipated;
-      stress_in += total_stress(s).shear_stress() * s.params().dstrain * s.cell().area();
+      stress_in += stress.total().shear_stress() * s.params().dstrain * s.cell().area();
       const double err = std::abs((ke_after - ke_before) - (step_in - r.dissipated));
       const double scale = ke_before + std::abs(r.sllod_work) + std::abs(r.affine_work) + std::abs(r.dissipated);
       if (scale > 0) {

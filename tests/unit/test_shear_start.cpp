@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "app/shear_point.hpp"
-#include "core/error.hpp"
+#include "run/shear_point.hpp"
+#include "base/error.hpp"
 
 using namespace cdrheo;
 

@@ -1,5 +1,5 @@
 // Stress tensor, temperature and the other read-only measurements
-// (DESIGN.md section 5) on hand-made states with hand-computed values.
+// (docs/conventions.md) on hand-made states with hand-computed values.
 //   Sigma = (1/A) [ sum_i m_i v_i (x) v_i + sum_c l_c (x) P_c / dt ],
 // compression positive; p = (xx + yy)/2, sigma = -(xy + yx)/2,
 // normal_difference = (xx - yy)/2.

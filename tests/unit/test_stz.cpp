@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "core/rng.hpp"
 #include "theory/energy_balance.hpp"
 

@@ -10,9 +10,9 @@
 #include <iterator>
 #include <thread>
 
-#include "app/point_cache.hpp"
-#include "app/shear_store.hpp"
-#include "app/shear_sweep.hpp"
+#include "store/point_cache.hpp"
+#include "store/shear_record.hpp"
+#include "store/shear_sweep.hpp"
 #include "test_files.hpp"
 
 using namespace cdrheo;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
+#include "base/error.hpp"
 #include "measure/work_precision.hpp"
 
 using namespace cdrheo;
@@ -30,7 +30,7 @@ TEST(WorkPrecision, ParetoFrontKeepsOnlyUndominatedPoints) {
   EXPECT_EQ(on, (std::vector<bool>{true, true, false, true, false, false}));
 }
 
-#include "app/number_list.hpp"
+#include "cli/number_list.hpp"
 
 TEST(NumberList, ParsesCommaSeparatedNumbersAndNamesBadEntries) {
   auto parse = [](const std::string& t) { return app::parse_number_list(t, "--x", 0, 10, "a number in (0, 10)"); };

@@ -1,0 +1,65 @@
+#include "figkit/cross_geometry_figure.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "figkit/angle_sweep_output.hpp"
+#include "figkit/density_sweep_output.hpp"
+
+namespace cdrheo::app {
+
+void write_cross_geometry(FigureOutput& out, io::H5Writer& h5, const CrossGeometrySettings& s,
+                          const CrossGeometryRuns& r) {
+  const auto hdr = out.header_lines();
+  write_sweep_h5(h5, "/shear_mu0", r.shear_mu0);
+  write_sweep_table(out.file("shear_mu0.dat"), r.shear_mu0, hdr);
+  write_incline_sweep_h5(h5, "/incline_mu0", r.incline_mu0);
+  write_incline_sweep_table(out.file("incline_mu0.dat"), r.incline_mu0, hdr);
+  if (s.frictional) {
+    char tag[32];
+    std::snprintf(tag, sizeof tag, "mu%g", s.incline.mu_frictional);
+    write_sweep_h5(h5, std::string("/shear_") + tag, r.shear_muf);
+    write_sweep_table(out.file(std::string("shear_") + tag + ".dat"), r.shear_muf, hdr);
+    write_incline_sweep_h5(h5, std::string("/incline_") + tag, r.incline_muf);
+    write_incline_sweep_table(out.file(std::string("incline_") + tag + ".dat"), r.incline_muf, hdr);
+  }
+}
+
+void golden_incline_sweep(FigureOutput& out, const InclineSweepOutcome& o, const std::string& tag,
+                          const std::vector<std::string>& quantities) {
+  for (const auto& p : o.points) {
+    char key[96];
+    std::snprintf(key, sizeof key, "incline_%s_theta%g_status", tag.c_str(), p.theta_deg);
+    out.golden(key, p.failed.empty() ? static_cast<double>(static_cast<int>(p.status)) : -1.0, 0.0, 0.0,
+               "flow status code (0 steady, 1 stopped, 3 accelerating, ...): exact, the preset's angles lie clearly "
+               "inside or outside the steady range");
+    if (!p.steady()) continue;
+    for (const auto& q : quantities) {
+      std::snprintf(key, sizeof key, "incline_%s_theta%g_%s", tag.c_str(), p.theta_deg, q.c_str());
+      // Figure 8 measured seed-to-seed scatter up to 3x the block SE for the
+      // same strip (slow collective fluctuations): golden_steady's inflation.
+      out.golden_steady(key, p.bulk.at(q));
+    }
+  }
+}
+
+int run_cross_geometry_figure(Cli& cli, const std::string& name, const std::string& figure_dir,
+                              CrossGeometrySettings s, const std::function<void(CrossGeometrySettings&)>& after_parse,
+                              const std::function<void(const CrossGeometryFigure&)>& analyse) {
+  auto& common = cli.common();
+  add_cross_geometry_options(cli, s);
+  cli.parse();
+  finish_cross_geometry_options(common, s);
+  if (after_parse) after_parse(s);
+  const auto t0 = std::chrono::steady_clock::now();
+  FigureOutput out(cli, name, describe_inputs(s), figure_dir);
+  const CrossGeometryRuns r = run_cross_geometry(s);
+  io::H5Writer h5(out.file(name + ".h5"));
+  io::write_provenance(h5, out.provenance());
+  write_cross_geometry(out, h5, s, r);
+  analyse({common, s, r, out, h5});
+  h5.commit();
+  return out.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+
+}  // namespace cdrheo::app

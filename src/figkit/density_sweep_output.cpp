@@ -1,0 +1,70 @@
+#include "figkit/density_sweep_output.hpp"
+
+#include "io/table.hpp"
+
+namespace cdrheo::app {
+
+const std::vector<std::string>& sweep_quantities() {
+  static const std::vector<std::string> q = {"p_over_gd2", "sigma_over_gd2", "T_over_gd2",      "sigma_over_p",
+                                             "gd_over_sqrtT", "T_over_p",     "N1",              "alpha",
+                                             "inertial_number", "sweeps"};
+  return q;
+}
+
+namespace {
+
+struct Columns {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> cols;
+  std::vector<std::string> failures;
+};
+
+Columns columns(const SweepOutcome& o) {
+  Columns c;
+  c.names = {"nu", "mu", "N", "trusted"};
+  for (const auto& q : sweep_quantities()) {
+    c.names.push_back(q);
+    c.names.push_back(q + "_err");
+  }
+  c.names.push_back("capped_fraction");
+  c.names.push_back("max_overlap_over_D");
+  c.cols.resize(c.names.size());
+  for (std::size_t k = 0; k < o.results.size(); ++k) {
+    if (!o.failed[k].empty()) {
+      c.failures.push_back(o.failed[k]);
+      continue;
+    }
+    const ShearPointResult& r = o.results[k];
+    std::size_t col = 0;
+    c.cols[col++].push_back(r.point.nu);
+    c.cols[col++].push_back(r.point.shear.mu);
+    c.cols[col++].push_back(static_cast<double>(r.point.n));
+    c.cols[col++].push_back(distrust_reason(r).empty() ? 1.0 : 0.0);
+    for (const auto& q : sweep_quantities()) {
+      c.cols[col++].push_back(r.steady.at(q).mean);
+      c.cols[col++].push_back(r.steady.at(q).error);
+    }
+    c.cols[col++].push_back(r.capped_fraction);
+    c.cols[col++].push_back(r.max_overlap_over_D);
+  }
+  return c;
+}
+
+}  // namespace
+
+void write_sweep_table(const std::string& path, const SweepOutcome& o, const std::vector<std::string>& header) {
+  Columns c = columns(o);
+  std::vector<std::string> h = header;
+  for (const auto& f : c.failures) h.push_back("point not run: " + f);
+  io::write_table(path, c.names, c.cols, h);
+}
+
+void write_sweep_h5(io::H5Writer& h5, const std::string& group, const SweepOutcome& o) {
+  const Columns c = columns(o);
+  for (std::size_t k = 0; k < c.names.size(); ++k) h5.dataset(group + "/" + c.names[k], c.cols[k]);
+  h5.attr(group, "failed_points", static_cast<std::int64_t>(c.failures.size()));
+  for (std::size_t k = 0; k < c.failures.size(); ++k) h5.attr(group, "failed_" + std::to_string(k), c.failures[k]);
+}
+
+
+}  // namespace cdrheo::app

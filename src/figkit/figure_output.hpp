@@ -1,0 +1,57 @@
+#pragma once
+// Everything a figure driver writes besides its own data: the output folder,
+// provenance, the golden candidate (values with tolerances and their
+// justification), timing.txt, and the gnuplot call that makes PNG and PDF.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/cli.hpp"
+#include "io/golden.hpp"
+#include "io/provenance.hpp"
+#include "measure/block_average.hpp"
+
+namespace cdrheo::app {
+
+class FigureOutput {
+ public:
+  // Call after cli.parse(): creates the output folder (default out/<name>).
+  // figure_dir: the driver's source folder holding plot.gp (CDRHEO_FIGURE_DIR).
+  FigureOutput(Cli& cli, std::string name, std::string inputs, std::string figure_dir);
+
+  ~FigureOutput();  // a run that failed leaves the folder as it was
+
+  const std::filesystem::path& dir() const { return dir_; }
+  // Files are written into a staging folder and moved into dir() together by
+  // finish(), so a run that fails half-way never mixes its files with those
+  // of an earlier run.
+  std::string file(const std::string& leaf) const { return (staging_ / leaf).string(); }
+  const io::Provenance& provenance() const { return prov_; }
+  std::vector<std::string> header_lines() const { return io::provenance_lines(prov_); }
+
+  // Golden candidate entries.
+  void golden(const std::string& key, double value, double rel_tol, double abs_tol, const std::string& why);
+  // A value from a short exact trajectory: deterministic, so only round-off
+  // (amplified by the chaotic dynamics over the window) may change it.
+  void golden_exact(const std::string& key, double value, double rel_tol, const std::string& why);
+  // A steady-state mean: tolerance 4 standard errors, the block-averaging
+  // error inflated by 3. Measured: independent runs of the quick presets
+  // (other seeds or solver settings, N = 400, nu = 0.79) scatter 3x more
+  // than the blocking error of one run says: the runs are too short for the
+  // blocking to reach its plateau near jamming.
+  void golden_steady(const std::string& key, const measure::MeanError& me);
+
+  // Writes golden_candidate.golden and timing.txt, moves every staged file
+  // into dir(), then runs <figure_dir>/plot.gp
+  // unless --no-plot. Returns the driver's exit code (0).
+  int finish(double wall_seconds);
+
+ private:
+  std::string name_, figure_dir_;
+  std::filesystem::path dir_, staging_;
+  io::Provenance prov_;
+  bool no_plot_;
+  io::GoldenFile golden_;
+};
+
+}  // namespace cdrheo::app

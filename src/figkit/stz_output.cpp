@@ -1,0 +1,146 @@
+#include "figkit/stz_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "io/table.hpp"
+
+namespace cdrheo::app {
+
+namespace {
+
+constexpr double kDegree = 180.0 / std::numbers::pi;
+
+
+}  // namespace
+
+void write_stz_tables(const FigureOutput& out, const std::string& tag, const StzShearAnalysis& a) {
+  const theory::StzFit& f = a.fit;
+  const auto corr = [&f](int i, int j) { return parameter_correlation(f, i, j); };
+  io::write_table(out.file("fit_" + tag + ".dat"),
+                  {"mu", "A", "A_err", "kappa", "kappa_err", "zeta", "zeta_err", "chi2", "dof", "s_star", "s_star_err",
+                   "theta_deg", "theta_deg_err", "corr_A_kappa", "corr_A_zeta", "corr_kappa_zeta", "balance_means_ratio",
+                   "balance_means_rms_pull", "theory_means_ratio", "theory_means_rms_pull", "inv_zeta", "inv_zeta_err", "reference_rate",
+                   "s_at_reference", "s_at_reference_err", "theory_rows_ratio", "theory_rows_rms_pull", "at_boundary",
+                   "inv_zeta_free", "inv_zeta_free_err", "inv_zeta_upper95", "zeta_lower95", "s_star_upper95",
+                   "theta_deg_upper95"},
+                  {{a.mu},
+                   {f.p.A},
+                   {f.err[0]},
+                   {f.p.kappa},
+                   {f.err[1]},
+                   {f.p.zeta},
+                   {f.err[2]},
+                   {f.chi2},
+                   {static_cast<double>(f.dof)},
+                   {f.s_star},
+                   {f.s_star_err},
+                   {f.theta_star * kDegree},
+                   {f.theta_star_err * kDegree},
+                   {corr(0, 1)},
+                   {corr(0, 2)},
+                   {corr(1, 2)},
+                   {a.balance_vs_means.mean_ratio},
+                   {a.balance_vs_means.rms_pull},
+                   {a.theory_vs_means.mean_ratio},
+                   {a.theory_vs_means.rms_pull},
+                   {f.inv_zeta},
+                   {f.inv_zeta_err},
+                   {kReferenceRate},
+                   {a.s_at_reference},
+                   {a.s_at_reference_err},
+                   {a.theory_vs_rows.mean_ratio},
+                   {a.theory_vs_rows.rms_pull},
+                   {f.at_boundary() ? 1.0 : 0.0},
+                   {f.inv_zeta_free},
+                   {f.inv_zeta_free_err},
+                   {f.inv_zeta_upper95},
+                   {f.zeta_lower95},
+                   {f.s_star_upper95},
+                   {f.theta_star_upper95 * kDegree}},
+                  out.header_lines());
+  io::write_table(out.file("stz_shear_" + tag + ".dat"),
+                  {"nu", "sigma_over_p", "sigma_over_p_err", "gd_over_sqrtT", "gd_over_sqrtT_err", "sigma_eff",
+                   "residual", "sigma_over_p_on_curve", "T_over_p", "T_over_p_err", "T_over_p_balance",
+                   "T_over_p_balance_err", "T_over_p_theory", "T_over_p_theory_err", "T_over_p_alpha_measured",
+                   "T_over_p_means", "T_over_p_means_err", "sigma_over_p_means", "gd_over_sqrtT_means"},
+                  {a.nu, a.s, a.s_err, a.y, a.y_err, f.sigma_eff, a.residual, a.s_on_curve, a.Tp, a.Tp_err,
+                   a.Tp_balance, a.Tp_balance_err, a.Tp_theory, a.Tp_theory_err, a.Tp_alpha_measured, a.Tp_means,
+                   a.Tp_means_err, a.s_means, a.y_means},
+                  out.header_lines());
+  double s_max = f.s_star;
+  for (double s : a.s) s_max = std::max(s_max, s);
+  std::vector<double> cs, cy;
+  const int n = 200;
+  for (int k = 0; k <= n; ++k) {
+    const double s = f.s_star + (1.1 * s_max - f.s_star) * k / n;
+    cs.push_back(s);
+    cy.push_back(k == 0 ? 0.0 : theory::stz_rate(f.p, s));
+  }
+  io::write_table(out.file("curve_" + tag + ".dat"), {"sigma_over_p", "gd_over_sqrtT"}, {cs, cy}, out.header_lines());
+}
+
+// The parameters are, to first order, linear in the steady means they are
+// fitted to. The golden steady means carry 4 x (3 x block SE) (replicas
+// scatter 3x the block SE, measured): the same inflation applied to the
+// parameter errors gives 12 x their standard errors. Keys only for what the
+// fit has: zeta and theta* inside the region; on the boundary (zeta = inf,
+// theta* = 0 exactly) the upper limit on 1/zeta instead. Its scale is the
+// error of 1/zeta the chi2 rise implies near the limit, (limit - 0) / 1.645:
+// the free fit's local 1/zeta error is no guide there (measured at mu = 0.4,
+// quick: 0.13 against a limit of 0.042, the chi2 surface is far from
+// quadratic). The region itself is an exact key.
+void golden_stz(FigureOutput& out, const std::string& tag, const StzShearAnalysis& a) {
+  const theory::StzFit& f = a.fit;
+  out.golden("stz_at_boundary_" + tag, f.at_boundary() ? 1.0 : 0.0, 0.0, 0.0,
+             "1 if the best 1/zeta <= 0 put the fit on the boundary 1/zeta = 0 (no yield stress); exact");
+  const char* why = "fitted STZ parameter; tol = 4 x (3 x its standard error), as for the steady means it is fitted to";
+  out.golden("stz_A_" + tag, f.p.A, 0.0, 12 * f.err[0], why);
+  out.golden("stz_kappa_" + tag, f.p.kappa, 0.0, 12 * f.err[1], why);
+  if (!f.at_boundary()) out.golden("stz_zeta_" + tag, f.p.zeta, 0.0, 12 * f.err[2], why);
+  char key[64];
+  std::snprintf(key, sizeof key, "stz_sigma_over_p_at_rate%.2g_%s", kReferenceRate, tag.c_str());
+  out.golden(key, a.s_at_reference, 0.0, 12 * a.s_at_reference_err,
+             "fitted sigma/p at a fixed gd/sqrt(T); tol = 4 x (3 x its propagated standard error)");
+  if (f.at_boundary())
+    out.golden("stz_inv_zeta_upper95_" + tag, f.inv_zeta_upper95, 0.0, 12 * f.inv_zeta_upper95 / 1.645,
+               "95% upper limit on 1/zeta (fit at 1/zeta = 0); tol = 4 x (3 x the 1/zeta error limit/1.645 it implies)");
+  else
+    out.golden("stz_repose_deg_" + tag, f.theta_star * kDegree, 0.0, 12 * f.theta_star_err * kDegree,
+               "predicted repose angle; tol = 4 x (3 x its propagated standard error)");
+}
+
+void write_incline_prediction(const FigureOutput& out, io::H5Writer& h5, const std::string& group,
+                              const std::string& tag, const StzInclinePrediction& p) {
+  h5.attr(group, "what", "incline bulk points as predictions of the shear STZ fit (not fitted)");
+  h5.attr(group, "rms_residual", p.rms_residual);
+  h5.attr(group, "steady_points", static_cast<int>(p.theta_deg.size()));
+  h5.attr(group, "lowest_steady_deg", p.lowest_steady_deg);
+  h5.attr(group, "highest_stopped_below_deg", p.highest_stopped_below_deg);
+  h5.attr(group, "predicted_repose_deg", p.predicted_repose_deg);
+  h5.attr(group, "predicted_repose_deg_err", p.predicted_repose_err_deg);
+  h5.attr(group, "predicted_repose_deg_upper95", p.predicted_repose_upper95_deg);
+  h5.attr(group, "fit_at_boundary", p.fit_at_boundary ? 1 : 0);
+  const std::vector<std::string> names = {"theta_deg", "nu", "nu_err", "sigma_over_p", "sigma_over_p_err",
+                                          "gd_over_sqrtT", "gd_over_sqrtT_err", "residual", "sigma_over_p_on_curve"};
+  const std::vector<std::vector<double>> cols = {p.theta_deg, p.nu, p.nu_err, p.s, p.s_err,
+                                                 p.y, p.y_err, p.residual, p.s_on_curve};
+  for (std::size_t k = 0; k < names.size(); ++k) h5.dataset(group + "/" + names[k], cols[k]);
+  io::write_table(out.file("stz_incline_" + tag + ".dat"), names, cols, out.header_lines());
+  io::write_table(out.file("incline_summary_" + tag + ".dat"),
+                  {"mu", "steady_points", "rms_residual", "lowest_steady_deg", "highest_stopped_below_deg",
+                   "predicted_repose_deg", "predicted_repose_deg_err", "predicted_repose_deg_upper95", "fit_at_boundary"},
+                  {{p.mu},
+                   {static_cast<double>(p.theta_deg.size())},
+                   {p.rms_residual},
+                   {p.lowest_steady_deg},
+                   {p.highest_stopped_below_deg},
+                   {p.predicted_repose_deg},
+                   {p.predicted_repose_err_deg},
+                   {p.predicted_repose_upper95_deg},
+                   {p.fit_at_boundary ? 1.0 : 0.0}},
+                  out.header_lines());
+}
+
+}  // namespace cdrheo::app

@@ -1,0 +1,71 @@
+#include "figkit/sweep_figure.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "figkit/density_sweep_output.hpp"
+#include "io/provenance.hpp"
+
+namespace cdrheo::app {
+
+void golden_sweep_points(FigureOutput& out, const SweepOutcome& o, const std::vector<std::string>& quantities,
+                         const std::string& tag) {
+  for (std::size_t k : trusted_points(o))
+    for (const auto& q : quantities) {
+      char key[96];
+      std::snprintf(key, sizeof key, "%s_%s_nu%.3f", q.c_str(), tag.c_str(), o.results[k].point.nu);
+      out.golden_steady(key, o.results[k].steady.at(q));
+    }
+}
+
+int run_sweep_figure(Cli& cli, const SweepFigure& fig) {
+  auto& common = cli.common();
+  SweepSettings s;
+  add_sweep_options(cli, s);
+  cli.parse();
+  s.base.seed = common.seed;
+  const auto t0 = std::chrono::steady_clock::now();
+  char inputs[256];
+  std::snprintf(inputs, sizeof inputs, "N=%zu strain=%g window=[%g,%g] dstrain=%g tol=%g points=%zu+%zu", s.base.n,
+                s.base.strain, s.base.avg_from, s.base.strain, s.base.shear.dstrain, s.base.shear.tol,
+                s.nu_frictionless.size(), fig.frictional ? s.nu_frictional.size() : 0);
+  FigureOutput out(cli, fig.name, inputs, fig.figure_dir);
+
+  SweepOptions so;
+  so.cache_dir = s.cache_dir;
+  so.threads = resolve_threads(common.threads);
+  so.quiet = common.quiet;
+  so.label = fig.name.substr(0, 5);
+  // Both sweeps as one list, so the threads share all the points.
+  std::vector<ShearPoint> pts = density_sweep(s, false);
+  const std::size_t n0 = pts.size();
+  if (fig.frictional) {
+    const auto f = density_sweep(s, true);
+    pts.insert(pts.end(), f.begin(), f.end());
+  }
+  SweepOutcome all = run_sweep(pts, so);
+  SweepOutcome mu0, muf;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    SweepOutcome& o = k < n0 ? mu0 : muf;
+    o.results.push_back(std::move(all.results[k]));
+    o.failed.push_back(all.failed[k]);
+  }
+
+  io::H5Writer h5(out.file(fig.name + ".h5"));
+  io::write_provenance(h5, out.provenance());
+  write_sweep_h5(h5, "/mu0", mu0);
+  write_sweep_table(out.file("sweep_mu0.dat"), mu0, out.header_lines());
+  golden_sweep_points(out, mu0, fig.quantities, "mu0");
+  if (fig.frictional) {
+    write_sweep_h5(h5, "/mu0.4", muf);
+    write_sweep_table(out.file("sweep_mu0.4.dat"), muf, out.header_lines());
+    golden_sweep_points(out, muf, fig.quantities, "mu0.4");
+  }
+  if (fig.extra) fig.extra(out, h5, mu0, fig.frictional ? &muf : nullptr);
+  h5.commit();
+  if (!common.quiet)
+    std::fprintf(stderr, "[%s] %d points computed, %d from cache\n", so.label.c_str(), all.computed, all.cached);
+  return out.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+
+}  // namespace cdrheo::app

@@ -1,0 +1,32 @@
+#pragma once
+// The shape shared by the density-sweep figures (6, 7, 13): options, the
+// sweep(s) run in parallel with their cache, HDF5 + tables of every point,
+// golden entries for the figure's quantities at every trusted point, then
+// whatever the figure adds (a fit) and the plot.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cli/cli.hpp"
+#include "figkit/figure_output.hpp"
+#include "study/density_sweeps.hpp"
+
+namespace cdrheo::app {
+
+struct SweepFigure {
+  std::string name;                     // e.g. "fig06_scaledlevspacking"
+  std::string figure_dir;               // CDRHEO_FIGURE_DIR of the driver
+  bool frictional = false;              // also run the mu = 0.4 sweep
+  std::vector<std::string> quantities;  // golden: these steady values at every trusted point
+  // Optional extra analysis, after the tables are written (HDF5 still open).
+  std::function<void(FigureOutput&, io::H5Writer&, const SweepOutcome& mu0, const SweepOutcome* mu_f)> extra;
+};
+
+int run_sweep_figure(Cli& cli, const SweepFigure& fig);
+
+// Golden entries "<q>_<tag>_nu<nu>" for the given steady quantities at every
+// trusted point of a sweep (golden_steady tolerances).
+void golden_sweep_points(FigureOutput& out, const SweepOutcome& o, const std::vector<std::string>& quantities,
+                         const std::string& tag);
+
+}  // namespace cdrheo::app

@@ -1,0 +1,195 @@
+#include "run/shear_point.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+
+#include "run/checkpoint.hpp"
+#include "io/progress.hpp"
+#include "run/point_keys.hpp"
+#include "run/solver_trust.hpp"
+#include "base/cpu_clock.hpp"
+#include "base/error.hpp"
+#include "scene/packing.hpp"
+
+namespace cdrheo::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+ShearInvariants shear_invariants(const ShearSeries& s, double gd, double nu, double mean_d) {
+  ShearInvariants v;
+  const double gd2 = gd * gd, phi = 4.0 * nu / std::numbers::pi;
+  for (std::size_t k = 0; k < s.rows(); ++k) {
+    v.p_gd2.push_back(s.p[k] / gd2);
+    v.s_gd2.push_back(s.sigma[k] / gd2);
+    v.T_gd2.push_back(s.T[k] / gd2);
+    v.s_p.push_back(s.sigma[k] / s.p[k]);
+    v.gd_sqrtT.push_back(gd / std::sqrt(s.T[k]));
+    v.T_p.push_back(s.T[k] / s.p[k]);
+    v.inertial.push_back(gd * mean_d / std::sqrt(s.p[k] / phi));
+  }
+  return v;
+}
+
+namespace {
+
+void check(const ShearPoint& pt) {
+  if (!(pt.strain > 0) || !std::isfinite(pt.strain)) throw Error("total strain must be positive");
+  if (!(pt.avg_from >= 0 && pt.avg_from < pt.strain))
+    throw Error("averaging window start " + std::to_string(pt.avg_from) + " must lie in [0, strain)");
+  if (pt.sample_every < 1) throw Error("sample interval must be at least one step");
+  if (pt.strain / pt.shear.dstrain > 1e9) throw Error("more than 1e9 steps requested: increase the strain step");
+}
+
+}  // namespace
+
+std::string distrust_reason(const ShearPointResult& r) {
+  return solver_distrust_reason(r.capped_fraction, r.max_overlap_over_D);
+}
+
+ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet, const RunControl& ctl) {
+  check(pt);
+  ShearPointResult r;
+  r.point = pt;
+  if (ctl.start && !ctl.checkpoint.empty()) throw Error("a run from a given start configuration takes no checkpoint");
+  if (ctl.start && ctl.start->grains.size() != pt.n)
+    throw Error("start configuration holds " + std::to_string(ctl.start->grains.size()) + " grains, not " +
+                std::to_string(pt.n));
+  auto t0 = Clock::now();
+  Packing pk;
+  if (ctl.start) {
+    pk.grains = ctl.start->grains;
+    pk.cell = ctl.start->cell;
+  } else {
+    pk = make_packing(pt.n, pt.nu, pt.material, pt.seed);
+  }
+  r.packing_seconds = seconds_since(t0);
+  r.L = pk.cell.L();
+
+  SimpleShear sim(pt.shear, std::move(pk.grains), pk.cell);
+  ShearSampler sampler(sim, pt.sample_every, pt.energy);
+  std::int64_t capped = 0;
+  double worst = 0.0, wall_before = 0.0;
+  const std::string key = point_key(pt);
+  if (!ctl.checkpoint.empty() && std::filesystem::exists(ctl.checkpoint)) {
+    ShearCheckpoint c = load_checkpoint(ctl.checkpoint);
+    if (c.key != key)
+      throw Error("checkpoint '" + ctl.checkpoint + "' belongs to another run (inputs or code version differ)");
+    sim.load_state(c.sim);
+    sampler.restore(std::move(c.sampler));
+    capped = c.capped;
+    worst = c.worst_overlap;
+    wall_before = c.wall_seconds;
+    r.packing_seconds = c.packing_seconds;
+    r.snapshots = std::move(c.snapshots);
+    if (!quiet) std::fprintf(stderr, "[%s] resuming from checkpoint at strain %g\n", label.c_str(), sim.strain());
+  }
+  auto checkpoint = [&] {
+    save_checkpoint(ctl.checkpoint, {key, sim.save_state(), sampler.state(), capped, worst,
+                                     wall_before + seconds_since(t0), r.packing_seconds, r.snapshots});
+  };
+
+  t0 = Clock::now();
+  const double cpu0 = process_cpu_seconds();
+  auto last_checkpoint = t0;
+  const auto steps = static_cast<std::int64_t>(std::llround(pt.strain / pt.shear.dstrain));
+  Progress progress(label, pt.strain, quiet);
+  std::vector<std::int64_t> snap_steps;
+  for (int k = 1; k <= pt.snapshots; ++k)
+    snap_steps.push_back(std::llround((pt.avg_from + k * (pt.strain - pt.avg_from) / pt.snapshots) / pt.shear.dstrain));
+  std::size_t next_snap = r.snapshots.size();
+  while (sim.steps() < steps) {
+    sim.step();
+    sampler.after_step();
+    if (next_snap < snap_steps.size() && sim.steps() >= snap_steps[next_snap]) {
+      r.snapshots.push_back({sim.strain(), sim.cell(), sim.grains_by_id()});
+      ++next_snap;
+    }
+    capped += sim.last().converged ? 0 : 1;
+    worst = std::max(worst, -sim.last().min_gap);
+    if ((sim.steps() & 255) == 0) progress.update(sim.strain());
+    if (!ctl.checkpoint.empty() && sampler.at_row_boundary() && sim.steps() < steps) {
+      const bool stop = sim.strain() >= ctl.stop_after_strain - 0.5 * pt.shear.dstrain;
+      if (stop || std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= ctl.checkpoint_seconds) {
+        checkpoint();
+        last_checkpoint = Clock::now();
+      }
+      if (stop) throw Stopped("stopped at strain " + std::to_string(sim.strain()) + " as asked; checkpoint in '" +
+                              ctl.checkpoint + "'");
+    }
+  }
+  progress.update(sim.strain());
+  progress.finish();
+  r.wall_seconds = wall_before + seconds_since(t0);
+  r.cpu_seconds = process_cpu_seconds() - cpu0;  // this session's part only, after a resume
+  r.steps = steps;
+  r.capped_fraction = steps ? static_cast<double>(capped) / steps : 0.0;
+  r.max_overlap_over_D = worst / pt.material.mean_diameter();
+  r.series = sampler.series();
+  const ShearSeries& s = r.series;
+  for (double m : s.mean_overlap) r.mean_overlap_over_D += m;
+  if (s.rows()) r.mean_overlap_over_D /= static_cast<double>(s.rows()) * pt.material.mean_diameter();
+  const double gd = pt.shear.gamma_dot;
+  r.alpha = alpha_series(s, gd, pt.nu, pt.material.mean_radius);
+
+  if (pt.energy && s.rows() > 0) {
+    const double dke = s.ke.back() - sampler.initial_ke();
+    const double in = s.e_injected.back(), diss = s.e_dissipated.back(), st = s.e_stress.back();
+    r.energy_closure = (in - diss - dke) / in;
+    r.stress_closure = (st - diss - dke) / st;
+  }
+
+  const std::size_t in_window = measure::slice_by(s.strain, s.strain, pt.avg_from, pt.strain).size();
+  if (in_window < 2)
+    throw Error("the steady window [" + std::to_string(pt.avg_from) + ", " + std::to_string(pt.strain) + "] holds " +
+                std::to_string(in_window) + " series rows: lengthen --strain, lower --avg-from or --sample-every, or refine --dstrain");
+  const ShearInvariants v = shear_invariants(s, gd, pt.nu, pt.material.mean_diameter());
+  auto steady = [&](const std::vector<double>& x) {
+    return measure::block_average(measure::slice_by(s.strain, x, pt.avg_from, pt.strain));
+  };
+  r.steady["p_over_gd2"] = steady(v.p_gd2);
+  r.steady["sigma_over_gd2"] = steady(v.s_gd2);
+  r.steady["T_over_gd2"] = steady(v.T_gd2);
+  r.steady["sigma_over_p"] = steady(v.s_p);
+  r.steady["gd_over_sqrtT"] = steady(v.gd_sqrtT);
+  r.steady["T_over_p"] = steady(v.T_p);
+  r.steady["N1"] = steady(s.n1);
+  r.steady["alpha"] = steady(r.alpha);
+  r.steady["inertial_number"] = steady(v.inertial);
+  r.steady["sweeps"] = steady(s.sweeps_mean);
+  if (!(r.steady["p_over_gd2"].mean > 0))
+    throw Error("no stress developed at packing fraction " + std::to_string(pt.nu) +
+                ": the grains never touched (simple shear needs a dense packing)");
+  for (const auto& [name, me] : r.steady)
+    if (!std::isfinite(me.mean)) throw Error("steady " + name + " is not finite at nu = " + std::to_string(pt.nu));
+  if (const std::string why = distrust_reason(r); !why.empty())
+    std::fprintf(stderr, "warning: nu = %.4g, mu = %g: %s (largest overlap %.2g <D>); raise --max-sweeps or lower --dstrain\n",
+                 pt.nu, pt.shear.mu, why.c_str(), r.max_overlap_over_D);
+  if (!ctl.checkpoint.empty()) std::filesystem::remove(ctl.checkpoint);  // the run is complete
+  return r;
+}
+
+std::string summarize(const ShearPointResult& r) {
+  char buf[512];
+  auto m = [&](const char* k) { return r.steady.at(k); };
+  std::snprintf(buf, sizeof buf,
+                "N=%zu nu=%.3f mu=%.2f gd=%g: p/gd2=%.4g(%.2g) sigma/p=%.4f(%.2g) T/gd2=%.4g(%.2g) N1=%.4f(%.2g) "
+                "alpha=%.4g(%.2g) sweeps=%.1f capped=%.3g%% overlap=%.2g<D> closure=%.2g wall=%.1fs",
+                r.point.n, r.point.nu, r.point.shear.mu, r.point.shear.gamma_dot, m("p_over_gd2").mean,
+                m("p_over_gd2").error, m("sigma_over_p").mean, m("sigma_over_p").error, m("T_over_gd2").mean,
+                m("T_over_gd2").error, m("N1").mean, m("N1").error, m("alpha").mean, m("alpha").error,
+                m("sweeps").mean, 100 * r.capped_fraction, r.max_overlap_over_D, r.energy_closure, r.wall_seconds);
+  return buf;
+}
+
+}  // namespace cdrheo::app

@@ -1,0 +1,97 @@
+#pragma once
+// One simple-shear state point, from packing to steady averages: the unit of
+// work every shear driver and sweep is built from. Deterministic in its
+// inputs (the seed fixes the packing; the run itself has no randomness).
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "base/error.hpp"
+#include "core/material.hpp"
+#include "io/h5file.hpp"
+#include "measure/block_average.hpp"
+#include "run/shear_series.hpp"
+#include "scene/simple_shear.hpp"
+
+namespace cdrheo::app {
+
+struct ShearPoint {
+  std::size_t n = 400;
+  double nu = 0.8;
+  double strain = 4.0;      // total strain
+  double avg_from = 1.0;    // steady window [avg_from, strain]
+  int sample_every = 10;    // steps per series row
+  std::uint64_t seed = 1;
+  bool energy = true;       // keep the energy ledger
+  int snapshots = 0;        // configurations kept, evenly spaced in the window, the last at the end
+  ShearParams shear;        // gamma_dot, dstrain, mu, tol, sweeps, skin
+  Material material;
+};
+
+struct Snapshot {
+  double strain = 0;
+  LeesEdwardsCell cell;  // with the offset at that strain
+  Grains grains;
+};
+
+struct ShearPointResult {
+  ShearPoint point;
+  ShearSeries series;
+  std::vector<double> alpha;
+  // Steady averages with block-averaging errors, keyed by name
+  // (p_over_gd2, sigma_over_gd2, T_over_gd2, sigma_over_p, gd_over_sqrtT,
+  // T_over_p, N1, alpha, inertial_number, sweeps).
+  std::map<std::string, measure::MeanError> steady;
+  double L = 0;
+  std::int64_t steps = 0;
+  double capped_fraction = 0;
+  double max_overlap_over_D = 0;  // largest overlap of the whole run / <D>
+  double mean_overlap_over_D = 0; // mean overlap of loaded contacts over the run / <D>
+  double energy_closure = 0;      // (injected - dissipated - dKE) / injected, exact ledger
+  double stress_closure = 0;      // (int sigma gd A dt - dissipated - dKE) / int sigma gd A dt
+  double wall_seconds = 0, packing_seconds = 0;
+  double cpu_seconds = 0;          // process CPU (all threads) of the run after the packing
+  std::vector<Snapshot> snapshots;
+};
+
+// Whether the solver kept up over the run (run/solver_trust.hpp). Returns ""
+// when trusted, else the reason. Untrusted points are drawn apart (or left
+// out) and reported.
+std::string distrust_reason(const ShearPointResult& r);
+
+// Checkpointing of a run (none by default). With a checkpoint path, a run
+// finding a checkpoint of the same point there resumes from it, writes one
+// every checkpoint_seconds of wall time (between series rows), and removes it
+// when complete; stop_after_strain ends the run early with Stopped after
+// writing a checkpoint (runs in chunks, and the restart tests).
+//
+// start: begin from this configuration (positions, velocities, cell offset;
+// no impulses, so every run from it starts alike) instead of a fresh packing;
+// the strain axis then counts from it. Not combined with checkpoints.
+struct RunControl {
+  std::string checkpoint;
+  double checkpoint_seconds = 300;
+  double stop_after_strain = 1e300;
+  const Snapshot* start = nullptr;
+};
+
+// Thrown when a run stops early on purpose (RunControl::stop_after_strain).
+struct Stopped : Error {
+  using Error::Error;
+};
+
+// Runs the point; progress on stderr unless quiet.
+ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet,
+                                 const RunControl& ctl = {});
+
+// The invariants of every series row: p/gd^2, sigma/gd^2, T/gd^2, sigma/p,
+// gd/sqrt(T), T/p and the inertial number gd <D> / sqrt(p / phi).
+struct ShearInvariants {
+  std::vector<double> p_gd2, s_gd2, T_gd2, s_p, gd_sqrtT, T_p, inertial;
+};
+ShearInvariants shear_invariants(const ShearSeries& s, double gamma_dot, double nu, double mean_diameter);
+
+// One-line summary for logs and notes.
+std::string summarize(const ShearPointResult& r);
+
+}  // namespace cdrheo::app

@@ -1,0 +1,35 @@
+#pragma once
+// The sweeps of a figure that compares the two geometries (9, 10, 14): the
+// shear density sweep(s) and the incline angle sweep(s), sharing one cache
+// and run in parallel over --threads.
+#include <string>
+
+#include "cli/cli.hpp"
+#include "store/incline_sweep.hpp"
+#include "store/shear_sweep.hpp"
+#include "study/angle_sweeps.hpp"
+#include "study/density_sweeps.hpp"
+
+namespace cdrheo::app {
+
+struct CrossGeometrySettings {
+  SweepSettings shear;
+  InclineSweepSettings incline;  // shares the shear sweep's --cache
+  bool frictional = false;       // also the mu = 0.4 sweeps of both geometries
+};
+
+struct CrossGeometryRuns {
+  SweepOutcome shear_mu0, shear_muf;
+  InclineSweepOutcome incline_mu0, incline_muf;
+};
+
+// Shear sweep options (--N --strain ... --cache) and the incline sweep's.
+void add_cross_geometry_options(Cli& cli, CrossGeometrySettings& s);
+// After cli.parse().
+void finish_cross_geometry_options(const CommonOptions& common, CrossGeometrySettings& s);
+// One line of inputs for the golden header.
+std::string describe_inputs(const CrossGeometrySettings& s);
+
+CrossGeometryRuns run_cross_geometry(const CrossGeometrySettings& s);
+
+}  // namespace cdrheo::app
