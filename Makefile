@@ -42,7 +42,7 @@ bench: build
 	bench/run.sh $(BUILD)
 
 # cdrheo against Siconos fc2d NSGS and LAMMPS soft disks, one run (not in `make test`);
-# installs the two peers' Debian packages here only. PEERS: set-ups (default vendored copy).
+# installs the two peers' Debian packages here only. PEERS: the folder of peer set-ups (bench/peers).
 PEERS ?= bench/peers
 bench-peers: build
 	@paper_scripts/deps.sh lammps libsiconos-numerics-dev

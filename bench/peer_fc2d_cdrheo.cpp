@@ -1,4 +1,4 @@
-// cdrheo's NLGS on a Siconos peer problem (bench/peers/siconos, "fc2d_disks v1"),
+// cdrheo's NLGS on a Siconos peer problem ("fc2d_disks v1", bench/peers/README.md),
 // driven to the same full natural-map error that Siconos' fc2d NSGS reached.
 //
 //   peer_fc2d_cdrheo --problem P.txt --mu 0.4 --target-error 6.8e-5

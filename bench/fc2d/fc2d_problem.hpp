@@ -1,6 +1,6 @@
 #pragma once
 // A 2D frictional contact problem in the plain-text format of the Siconos
-// peer ("fc2d_disks v1", bench/peers/siconos/README.md): disks with their
+// peer ("fc2d_disks v1", bench/peers/README.md): disks with their
 // free velocities, contacts with their frames (i = -1: a fixed wall), the
 // assembled 2x2 blocks of W = H M^-1 H^T and q = H v_free. mu is not stored.
 #include <string>
