@@ -36,20 +36,8 @@ int run_sweep_figure(Cli& cli, const SweepFigure& fig) {
   so.threads = resolve_threads(common.threads);
   so.quiet = common.quiet;
   so.label = fig.name.substr(0, 5);
-  // Both sweeps as one list, so the threads share all the points.
-  std::vector<ShearPoint> pts = density_sweep(s, false);
-  const std::size_t n0 = pts.size();
-  if (fig.frictional) {
-    const auto f = density_sweep(s, true);
-    pts.insert(pts.end(), f.begin(), f.end());
-  }
-  SweepOutcome all = run_sweep(pts, so);
-  SweepOutcome mu0, muf;
-  for (std::size_t k = 0; k < pts.size(); ++k) {
-    SweepOutcome& o = k < n0 ? mu0 : muf;
-    o.results.push_back(std::move(all.results[k]));
-    o.failed.push_back(all.failed[k]);
-  }
+  const DensitySweeps all = run_density_sweeps(s, fig.frictional, so);
+  const SweepOutcome &mu0 = all.mu0, &muf = all.muf;
 
   io::H5Writer h5(out.file(fig.name + ".h5"));
   io::write_provenance(h5, out.provenance());
@@ -57,9 +45,10 @@ int run_sweep_figure(Cli& cli, const SweepFigure& fig) {
   write_sweep_table(out.file("sweep_mu0.dat"), mu0, out.header_lines());
   golden_sweep_points(out, mu0, fig.quantities, "mu0");
   if (fig.frictional) {
-    write_sweep_h5(h5, "/mu0.4", muf);
-    write_sweep_table(out.file("sweep_mu0.4.dat"), muf, out.header_lines());
-    golden_sweep_points(out, muf, fig.quantities, "mu0.4");
+    const std::string tag = friction_tag(s.mu_frictional);
+    write_sweep_h5(h5, "/" + tag, muf);
+    write_sweep_table(out.file("sweep_" + tag + ".dat"), muf, out.header_lines());
+    golden_sweep_points(out, muf, fig.quantities, tag);
   }
   if (fig.extra) fig.extra(out, h5, mu0, fig.frictional ? &muf : nullptr);
   h5.commit();

@@ -207,6 +207,111 @@ Profiles compute_profiles(const ProfileSums& S) {
   return P;
 }
 
+namespace {
+
+// Weighted scatter of values v_b (weights w_b) about their least-squares
+// line in the block index: sum w (v - trend)^2 (and the cross version).
+struct Trend {
+  double sw = 0, st = 0, stt = 0;
+  void set(const std::vector<double>& w) {
+    sw = st = stt = 0;
+    for (std::size_t b = 0; b < w.size(); ++b) {
+      const double t = static_cast<double>(b);
+      sw += w[b];
+      st += w[b] * t;
+      stt += w[b] * t * t;
+    }
+  }
+  // residuals r_b = v_b - (alpha + beta t_b)
+  std::vector<double> residuals(const std::vector<double>& w, const std::vector<double>& v) const {
+    double sv = 0, stv = 0;
+    for (std::size_t b = 0; b < v.size(); ++b) {
+      sv += w[b] * v[b];
+      stv += w[b] * static_cast<double>(b) * v[b];
+    }
+    const double den = sw * stt - st * st;
+    const double beta = den > 0 ? (sw * stv - st * sv) / den : 0.0;
+    const double alpha = sw > 0 ? (sv - beta * st) / sw : 0.0;
+    std::vector<double> r(v.size());
+    for (std::size_t b = 0; b < v.size(); ++b) r[b] = w[b] > 0 ? v[b] - (alpha + beta * static_cast<double>(b)) : 0.0;
+    return r;
+  }
+};
+
+// Temperature of slab s: grain-count weights, blocks with two samples or
+// more; the blocks' own T plus their mean velocities' scatter about the
+// trend. Left as the summed blocks give it when no block qualifies.
+void combine_temperature(const std::vector<ProfileSums>& blocks, const std::vector<Profiles>& block_profiles,
+                         std::size_t s, Profiles& P) {
+  const std::size_t nb = blocks.size();
+  std::vector<double> wc(nb, 0.0), q[3];
+  for (auto& v : q) v.assign(nb, 0.0);
+  double within = 0, count = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const SlabSums& B = blocks[b].slab[s];
+    if (!(B.c >= 2) || !std::isfinite(block_profiles[b].T[s])) continue;
+    wc[b] = B.c;
+    for (int k = 0; k < 3; ++k) q[k][b] = B.q[k] / B.c;
+    within += B.c * block_profiles[b].T[s];
+    count += B.c;
+  }
+  if (!(count > 0)) return;
+  Trend tr;
+  tr.set(wc);
+  double between = 0;
+  const double wt[3] = {1.0, 1.0, 0.5};
+  for (int k = 0; k < 3; ++k) {
+    const auto r = tr.residuals(wc, q[k]);
+    for (std::size_t b = 0; b < nb; ++b) between += wt[k] * wc[b] * r[b] * r[b];
+  }
+  P.T[s] = (within + between) / count;
+}
+
+// Kinetic stress of slab s: mass weights; every block's within part counts
+// (zero where the slab was empty), plus the block means about their trend;
+// the total stress and its invariants follow.
+void combine_kinetic_stress(const std::vector<ProfileSums>& blocks, const std::vector<Profiles>& block_profiles,
+                            const ProfileSums& total, std::size_t s, Profiles& P) {
+  const std::size_t nb = blocks.size();
+  const double area_samples = total.Lx * total.grid.h * static_cast<double>(total.samples);
+  std::vector<double> wm(nb, 0.0), v[2];
+  for (auto& x : v) x.assign(nb, 0.0);
+  double kin[3] = {0, 0, 0};
+  for (std::size_t b = 0; b < nb; ++b) {
+    const SlabSums& B = blocks[b].slab[s];
+    const Profiles& Pb = block_profiles[b];
+    const double share = static_cast<double>(blocks[b].samples) / static_cast<double>(total.samples);
+    if (B.m > 0 && B.c >= 2) {
+      kin[0] += share * Pb.sxx_kin[s];
+      kin[1] += share * Pb.sxy_kin[s];
+      kin[2] += share * Pb.syy_kin[s];
+      wm[b] = B.m;
+      v[0][b] = B.mv[0] / B.m;
+      v[1][b] = B.mv[1] / B.m;
+    }
+  }
+  Trend tm;
+  tm.set(wm);
+  const auto rx = tm.residuals(wm, v[0]), ry = tm.residuals(wm, v[1]);
+  for (std::size_t b = 0; b < nb; ++b) {
+    kin[0] += wm[b] * rx[b] * rx[b] / area_samples;
+    kin[1] += wm[b] * rx[b] * ry[b] / area_samples;
+    kin[2] += wm[b] * ry[b] * ry[b] / area_samples;
+  }
+  P.sxx[s] += kin[0] - P.sxx_kin[s];
+  P.sxy[s] += kin[1] - P.sxy_kin[s];
+  P.syx[s] += kin[1] - P.sxy_kin[s];
+  P.syy[s] += kin[2] - P.syy_kin[s];
+  P.sxx_kin[s] = kin[0];
+  P.sxy_kin[s] = kin[1];
+  P.syy_kin[s] = kin[2];
+  P.p[s] = 0.5 * (P.sxx[s] + P.syy[s]);
+  P.sigma[s] = -0.5 * (P.sxy[s] + P.syx[s]);
+  P.N1[s] = P.p[s] != 0 ? 0.5 * (P.sxx[s] - P.syy[s]) / P.p[s] : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
 Profiles combine_blocks(const std::vector<ProfileSums>& blocks, const std::vector<Profiles>& block_profiles) {
   if (blocks.empty()) throw Error("no profile blocks to combine");
   if (blocks.size() != block_profiles.size()) throw Error("profile blocks and their profiles differ in number");
@@ -214,97 +319,9 @@ Profiles combine_blocks(const std::vector<ProfileSums>& blocks, const std::vecto
   for (std::size_t b = 1; b < blocks.size(); ++b) total += blocks[b];
   Profiles P = compute_profiles(total);
   if (total.samples == 0) return P;
-  const std::size_t n = P.y.size();
-  const double area_samples = total.Lx * total.grid.h * static_cast<double>(total.samples);
-  // Weighted scatter of values v_b (weights w_b) about their least-squares
-  // line in the block index: sum w (v - trend)^2 (and the cross version).
-  struct Trend {
-    double sw = 0, st = 0, stt = 0;
-    void set(const std::vector<double>& w) {
-      sw = st = stt = 0;
-      for (std::size_t b = 0; b < w.size(); ++b) {
-        const double t = static_cast<double>(b);
-        sw += w[b];
-        st += w[b] * t;
-        stt += w[b] * t * t;
-      }
-    }
-    // residuals r_b = v_b - (alpha + beta t_b)
-    std::vector<double> residuals(const std::vector<double>& w, const std::vector<double>& v) const {
-      double sv = 0, stv = 0;
-      for (std::size_t b = 0; b < v.size(); ++b) {
-        sv += w[b] * v[b];
-        stv += w[b] * static_cast<double>(b) * v[b];
-      }
-      const double den = sw * stt - st * st;
-      const double beta = den > 0 ? (sw * stv - st * sv) / den : 0.0;
-      const double alpha = sw > 0 ? (sv - beta * st) / sw : 0.0;
-      std::vector<double> r(v.size());
-      for (std::size_t b = 0; b < v.size(); ++b) r[b] = w[b] > 0 ? v[b] - (alpha + beta * static_cast<double>(b)) : 0.0;
-      return r;
-    }
-  };
-  const std::size_t nb = blocks.size();
-  for (std::size_t s = 0; s < n; ++s) {
-    // Temperature: grain-count weights, blocks with two samples or more.
-    std::vector<double> wc(nb, 0.0), q[3];
-    for (auto& v : q) v.assign(nb, 0.0);
-    double within = 0, count = 0;
-    for (std::size_t b = 0; b < nb; ++b) {
-      const SlabSums& B = blocks[b].slab[s];
-      if (!(B.c >= 2) || !std::isfinite(block_profiles[b].T[s])) continue;
-      wc[b] = B.c;
-      for (int k = 0; k < 3; ++k) q[k][b] = B.q[k] / B.c;
-      within += B.c * block_profiles[b].T[s];
-      count += B.c;
-    }
-    if (count > 0) {
-      Trend tr;
-      tr.set(wc);
-      double between = 0;
-      const double wt[3] = {1.0, 1.0, 0.5};
-      for (int k = 0; k < 3; ++k) {
-        const auto r = tr.residuals(wc, q[k]);
-        for (std::size_t b = 0; b < nb; ++b) between += wt[k] * wc[b] * r[b] * r[b];
-      }
-      P.T[s] = (within + between) / count;
-    }
-    // Kinetic stress: mass weights; every block's within part counts (zero
-    // where the slab was empty), plus the block means about their trend.
-    std::vector<double> wm(nb, 0.0), v[2];
-    for (auto& x : v) x.assign(nb, 0.0);
-    double kin[3] = {0, 0, 0};
-    for (std::size_t b = 0; b < nb; ++b) {
-      const SlabSums& B = blocks[b].slab[s];
-      const Profiles& Pb = block_profiles[b];
-      const double share = static_cast<double>(blocks[b].samples) / static_cast<double>(total.samples);
-      if (B.m > 0 && B.c >= 2) {
-        kin[0] += share * Pb.sxx_kin[s];
-        kin[1] += share * Pb.sxy_kin[s];
-        kin[2] += share * Pb.syy_kin[s];
-        wm[b] = B.m;
-        v[0][b] = B.mv[0] / B.m;
-        v[1][b] = B.mv[1] / B.m;
-      }
-    }
-    Trend tm;
-    tm.set(wm);
-    const auto rx = tm.residuals(wm, v[0]), ry = tm.residuals(wm, v[1]);
-    for (std::size_t b = 0; b < nb; ++b) {
-      kin[0] += wm[b] * rx[b] * rx[b] / area_samples;
-      kin[1] += wm[b] * rx[b] * ry[b] / area_samples;
-      kin[2] += wm[b] * ry[b] * ry[b] / area_samples;
-    }
-    P.sxx[s] += kin[0] - P.sxx_kin[s];
-    P.sxy[s] += kin[1] - P.sxy_kin[s];
-    P.syx[s] += kin[1] - P.sxy_kin[s];
-    P.syy[s] += kin[2] - P.syy_kin[s];
-    P.sxx_kin[s] = kin[0];
-    P.sxy_kin[s] = kin[1];
-    P.syy_kin[s] = kin[2];
-    P.p[s] = 0.5 * (P.sxx[s] + P.syy[s]);
-    P.sigma[s] = -0.5 * (P.sxy[s] + P.syx[s]);
-    P.N1[s] = P.p[s] != 0 ? 0.5 * (P.sxx[s] - P.syy[s]) / P.p[s] : std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t s = 0; s < P.y.size(); ++s) {
+    combine_temperature(blocks, block_profiles, s, P);
+    combine_kinetic_stress(blocks, block_profiles, total, s, P);
   }
   return P;
 }

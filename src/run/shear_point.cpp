@@ -57,51 +57,43 @@ std::string distrust_reason(const ShearPointResult& r) {
   return solver_distrust_reason(r.capped_fraction, r.max_overlap_over_D);
 }
 
-ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet, const RunControl& ctl) {
-  check(pt);
-  ShearPointResult r;
-  r.point = pt;
+namespace {
+
+void check_control(const ShearPoint& pt, const RunControl& ctl) {
   if (ctl.start && !ctl.checkpoint.empty()) throw Error("a run from a given start configuration takes no checkpoint");
   if (ctl.start && ctl.start->grains.size() != pt.n)
     throw Error("start configuration holds " + std::to_string(ctl.start->grains.size()) + " grains, not " +
                 std::to_string(pt.n));
-  auto t0 = Clock::now();
-  Packing pk;
-  if (ctl.start) {
-    pk.grains = ctl.start->grains;
-    pk.cell = ctl.start->cell;
-  } else {
-    pk = make_packing(pt.n, pt.nu, pt.material, pt.seed);
-  }
-  r.packing_seconds = seconds_since(t0);
-  r.L = pk.cell.L();
+}
 
-  SimpleShear sim(pt.shear, std::move(pk.grains), pk.cell);
-  ShearSampler sampler(sim, pt.sample_every, pt.energy);
+// The start: the given configuration, or a fresh packing from the seed.
+Packing start_packing(const ShearPoint& pt, const RunControl& ctl) {
+  if (!ctl.start) return make_packing(pt.n, pt.nu, pt.material, pt.seed);
+  Packing pk;
+  pk.grains = ctl.start->grains;
+  pk.cell = ctl.start->cell;
+  return pk;
+}
+
+// What the stepping loop keeps besides the scene and the sampler; a
+// checkpoint carries it across a restart.
+struct Tally {
   std::int64_t capped = 0;
   double worst = 0.0, wall_before = 0.0;
-  const std::string key = point_key(pt);
-  if (!ctl.checkpoint.empty() && std::filesystem::exists(ctl.checkpoint)) {
-    ShearCheckpoint c = load_checkpoint(ctl.checkpoint);
-    if (c.key != key)
-      throw Error("checkpoint '" + ctl.checkpoint + "' belongs to another run (inputs or code version differ)");
-    sim.load_state(c.sim);
-    sampler.restore(std::move(c.sampler));
-    capped = c.capped;
-    worst = c.worst_overlap;
-    wall_before = c.wall_seconds;
-    r.packing_seconds = c.packing_seconds;
-    r.snapshots = std::move(c.snapshots);
-    if (!quiet) std::fprintf(stderr, "[%s] resuming from checkpoint at strain %g\n", label.c_str(), sim.strain());
-  }
-  auto checkpoint = [&] {
-    save_checkpoint(ctl.checkpoint, {key, sim.save_state(), sampler.state(), capped, worst,
-                                     wall_before + seconds_since(t0), r.packing_seconds, r.snapshots});
-  };
+};
 
-  t0 = Clock::now();
-  const double cpu0 = process_cpu_seconds();
+// Steps from wherever the scene is (0, or a checkpoint's step) to the end,
+// taking the snapshots, writing checkpoints every checkpoint_seconds and at
+// stop_after_strain (then throws Stopped).
+void step_to_the_end(SimpleShear& sim, ShearSampler& sampler, const ShearPoint& pt, const RunControl& ctl,
+                     const std::string& key, const std::string& label, bool quiet, Tally& tally,
+                     ShearPointResult& r) {
+  const auto t0 = Clock::now();
   auto last_checkpoint = t0;
+  auto checkpoint = [&] {
+    save_checkpoint(ctl.checkpoint, {key, sim.save_state(), sampler.state(), tally.capped, tally.worst,
+                                     tally.wall_before + seconds_since(t0), r.packing_seconds, r.snapshots});
+  };
   const auto steps = static_cast<std::int64_t>(std::llround(pt.strain / pt.shear.dstrain));
   Progress progress(label, pt.strain, quiet);
   std::vector<std::int64_t> snap_steps;
@@ -115,8 +107,8 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
       r.snapshots.push_back({sim.strain(), sim.cell(), sim.grains_by_id()});
       ++next_snap;
     }
-    capped += sim.last().converged ? 0 : 1;
-    worst = std::max(worst, -sim.last().min_gap);
+    tally.capped += sim.last().converged ? 0 : 1;
+    tally.worst = std::max(tally.worst, -sim.last().min_gap);
     if ((sim.steps() & 255) == 0) progress.update(sim.strain());
     if (!ctl.checkpoint.empty() && sampler.at_row_boundary() && sim.steps() < steps) {
       const bool stop = sim.strain() >= ctl.stop_after_strain - 0.5 * pt.shear.dstrain;
@@ -130,30 +122,38 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
   }
   progress.update(sim.strain());
   progress.finish();
-  r.wall_seconds = wall_before + seconds_since(t0);
-  r.cpu_seconds = process_cpu_seconds() - cpu0;  // this session's part only, after a resume
+  r.wall_seconds = tally.wall_before + seconds_since(t0);
   r.steps = steps;
-  r.capped_fraction = steps ? static_cast<double>(capped) / steps : 0.0;
-  r.max_overlap_over_D = worst / pt.material.mean_diameter();
+}
+
+// Diagnostics of the whole run from the tally and the series: capped
+// fraction, overlaps, the energy ledger's closures; alpha row by row.
+void diagnose(const ShearSampler& sampler, const Tally& tally, ShearPointResult& r) {
+  const ShearPoint& pt = r.point;
+  r.capped_fraction = r.steps ? static_cast<double>(tally.capped) / r.steps : 0.0;
+  r.max_overlap_over_D = tally.worst / pt.material.mean_diameter();
   r.series = sampler.series();
   const ShearSeries& s = r.series;
   for (double m : s.mean_overlap) r.mean_overlap_over_D += m;
   if (s.rows()) r.mean_overlap_over_D /= static_cast<double>(s.rows()) * pt.material.mean_diameter();
-  const double gd = pt.shear.gamma_dot;
-  r.alpha = alpha_series(s, gd, pt.nu, pt.material.mean_radius);
-
+  r.alpha = alpha_series(s, pt.shear.gamma_dot, pt.nu, pt.material.mean_radius);
   if (pt.energy && s.rows() > 0) {
     const double dke = s.ke.back() - sampler.initial_ke();
     const double in = s.e_injected.back(), diss = s.e_dissipated.back(), st = s.e_stress.back();
     r.energy_closure = (in - diss - dke) / in;
     r.stress_closure = (st - diss - dke) / st;
   }
+}
 
+// Steady means with block-averaging errors over the window [avg_from, strain].
+void steady_averages(ShearPointResult& r) {
+  const ShearPoint& pt = r.point;
+  const ShearSeries& s = r.series;
   const std::size_t in_window = measure::slice_by(s.strain, s.strain, pt.avg_from, pt.strain).size();
   if (in_window < 2)
     throw Error("the steady window [" + std::to_string(pt.avg_from) + ", " + std::to_string(pt.strain) + "] holds " +
                 std::to_string(in_window) + " series rows: lengthen --strain, lower --avg-from or --sample-every, or refine --dstrain");
-  const ShearInvariants v = shear_invariants(s, gd, pt.nu, pt.material.mean_diameter());
+  const ShearInvariants v = shear_invariants(s, pt.shear.gamma_dot, pt.nu, pt.material.mean_diameter());
   auto steady = [&](const std::vector<double>& x) {
     return measure::block_average(measure::slice_by(s.strain, x, pt.avg_from, pt.strain));
   };
@@ -172,6 +172,40 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
                 ": the grains never touched (simple shear needs a dense packing)");
   for (const auto& [name, me] : r.steady)
     if (!std::isfinite(me.mean)) throw Error("steady " + name + " is not finite at nu = " + std::to_string(pt.nu));
+}
+
+}  // namespace
+
+ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label, bool quiet, const RunControl& ctl) {
+  check(pt);
+  check_control(pt, ctl);
+  ShearPointResult r;
+  r.point = pt;
+  const auto t0 = Clock::now();
+  Packing pk = start_packing(pt, ctl);
+  r.packing_seconds = seconds_since(t0);
+  r.L = pk.cell.L();
+
+  SimpleShear sim(pt.shear, std::move(pk.grains), pk.cell);
+  ShearSampler sampler(sim, pt.sample_every, pt.energy);
+  Tally tally;
+  const std::string key = point_key(pt);
+  if (!ctl.checkpoint.empty() && std::filesystem::exists(ctl.checkpoint)) {
+    ShearCheckpoint c = load_checkpoint(ctl.checkpoint);
+    if (c.key != key)
+      throw Error("checkpoint '" + ctl.checkpoint + "' belongs to another run (inputs or code version differ)");
+    sim.load_state(c.sim);
+    sampler.restore(std::move(c.sampler));
+    tally = {c.capped, c.worst_overlap, c.wall_seconds};
+    r.packing_seconds = c.packing_seconds;
+    r.snapshots = std::move(c.snapshots);
+    if (!quiet) std::fprintf(stderr, "[%s] resuming from checkpoint at strain %g\n", label.c_str(), sim.strain());
+  }
+  const double cpu0 = process_cpu_seconds();
+  step_to_the_end(sim, sampler, pt, ctl, key, label, quiet, tally, r);
+  r.cpu_seconds = process_cpu_seconds() - cpu0;  // this session's part only, after a resume
+  diagnose(sampler, tally, r);
+  steady_averages(r);
   if (const std::string why = distrust_reason(r); !why.empty())
     std::fprintf(stderr, "warning: nu = %.4g, mu = %g: %s (largest overlap %.2g <D>); raise --max-sweeps or lower --dstrain\n",
                  pt.nu, pt.shear.mu, why.c_str(), r.max_overlap_over_D);

@@ -7,10 +7,13 @@ namespace cdrheo::app {
 void add_cross_geometry_options(Cli& cli, CrossGeometrySettings& s) {
   add_sweep_options(cli, s.shear);
   add_incline_sweep_options(cli, s.incline, false);
+  cli.set_help("--mu-frictional", "friction coefficient of the frictional sweeps of both geometries",
+               "dimensionless");
 }
 
 void finish_cross_geometry_options(const CommonOptions& common, CrossGeometrySettings& s) {
   s.shear.base.seed = common.seed;
+  s.shear.mu_frictional = s.incline.mu_frictional;  // one frictional mu for both geometries
   s.incline.cache_dir = s.shear.cache_dir;
   finish_incline_sweep_options(common, s.incline);
 }
@@ -37,18 +40,9 @@ CrossGeometryRuns run_cross_geometry(const CrossGeometrySettings& s) {
   so.quiet = s.incline.quiet;
   so.label = "shear";
   // Each geometry's sweeps as one list, so the threads share all its points.
-  std::vector<ShearPoint> sp = density_sweep(s.shear, false);
-  const std::size_t n0 = sp.size();
-  if (s.frictional) {
-    const auto f = density_sweep(s.shear, true);
-    sp.insert(sp.end(), f.begin(), f.end());
-  }
-  SweepOutcome all = run_sweep(sp, so);
-  for (std::size_t k = 0; k < sp.size(); ++k) {
-    SweepOutcome& o = k < n0 ? r.shear_mu0 : r.shear_muf;
-    o.results.push_back(std::move(all.results[k]));
-    o.failed.push_back(all.failed[k]);
-  }
+  DensitySweeps all = run_density_sweeps(s.shear, s.frictional, so);
+  r.shear_mu0 = std::move(all.mu0);
+  r.shear_muf = std::move(all.muf);
   std::vector<InclinePoint> ip = angle_sweep(s.incline, false);
   const std::size_t m0 = ip.size();
   if (s.frictional) {

@@ -32,6 +32,25 @@ std::vector<ShearPoint> density_sweep(const SweepSettings& s, bool frictional) {
   return pts;
 }
 
+DensitySweeps run_density_sweeps(const SweepSettings& s, bool frictional, const SweepOptions& opt) {
+  std::vector<ShearPoint> pts = density_sweep(s, false);
+  const std::size_t n0 = pts.size();
+  if (frictional) {
+    const auto f = density_sweep(s, true);
+    pts.insert(pts.end(), f.begin(), f.end());
+  }
+  SweepOutcome all = run_sweep(pts, opt);
+  DensitySweeps d;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    SweepOutcome& o = k < n0 ? d.mu0 : d.muf;
+    o.results.push_back(std::move(all.results[k]));
+    o.failed.push_back(all.failed[k]);
+  }
+  d.computed = all.computed;
+  d.cached = all.cached;
+  return d;
+}
+
 ShearPoint sweep_point_at(const SweepSettings& s, bool frictional, double nu) {
   const auto pts = density_sweep(s, frictional);
   if (pts.empty()) throw Error("the sweep has no points");

@@ -26,6 +26,14 @@ void add_sweep_options(Cli& cli, SweepSettings& s);
 // The points of one friction coefficient (mu = 0 or the frictional one).
 std::vector<ShearPoint> density_sweep(const SweepSettings& s, bool frictional);
 
+// The mu = 0 sweep and, if frictional, the frictional one, run as one list
+// so the threads share all their points; failed points keep their reasons.
+struct DensitySweeps {
+  SweepOutcome mu0, muf;  // muf empty unless frictional
+  int computed = 0, cached = 0;
+};
+DensitySweeps run_density_sweeps(const SweepSettings& s, bool frictional, const SweepOptions& opt);
+
 // The sweep point closest to nu (for figures that show one point of it).
 ShearPoint sweep_point_at(const SweepSettings& s, bool frictional, double nu);
 
