@@ -25,7 +25,9 @@ status=0
 # so the report does not show the previous run's figure as if it were new.
 printf '%s\n' "${drivers[@]}" | xargs -P "$jobs" -I{} bash -c '
   name=$(basename "$1"); dir="$3/$name"; mkdir -p "$dir"; err=$(mktemp)
-  if "$1" --preset "$2" --out "$dir" --threads "$4" --quiet 2> "$err"; then
+  threads=(--threads "$4")  # a serial driver (one incline run) offers no --threads
+  "$1" --help | grep -q -- "--threads" || threads=()
+  if "$1" --preset "$2" --out "$dir" "${threads[@]}" --quiet 2> "$err"; then
     cat "$err" >&2; rm -f "$err" "$dir/last_run_failed.txt"
   else
     cat "$err" >&2; grep -v "^\s*$" "$err" | tail -n 3 > "$dir/last_run_failed.txt"; rm -f "$err"

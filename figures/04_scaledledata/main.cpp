@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     auto& common = cli.common();
     app::ShearPoint pt;
     app::add_shear_options(cli, pt);
+    cli.remove("--gamma-dot");  // the two rates are this figure's own options
     double gd_low = 1e-2, gd_high = 1e2;
     cli.add_positive("--gamma-dot-low", gd_low, "shear rate of the top panel", "1/time");
     cli.add_positive("--gamma-dot-high", gd_high, "shear rate of the bottom panel", "1/time");

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
     s.frictional = true;
     return app::run_cross_geometry_figure(cli, "fig10_lemoney", CDRHEO_FIGURE_DIR, s, nullptr, [](const auto& f) {
       app::golden_incline_sweep(f.out, f.runs.incline_mu0, "mu0", {"sigma_over_p", "gd_over_sqrtT"});
-      app::golden_incline_sweep(f.out, f.runs.incline_muf, "mu0.4",
+      app::golden_incline_sweep(f.out, f.runs.incline_muf, app::friction_tag(f.settings.incline.mu_frictional),
                                 {"nu", "sigma_over_p", "gd_over_sqrtT", "T_over_p"});
     });
   });

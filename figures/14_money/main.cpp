@@ -24,13 +24,12 @@ namespace {
 void analyse(const app::CrossGeometryFigure& f, double alpha_max_nu) {
   const app::CrossGeometryRuns& r = f.runs;
   const double mu_f = f.settings.shear.mu_frictional;
-  char tag_f[32];
-  std::snprintf(tag_f, sizeof tag_f, "mu%g", mu_f);  // as write_cross_geometry names it
+  const std::string tag_f = app::friction_tag(mu_f);
   const struct {
     const app::SweepOutcome& shear;
     const app::InclineSweepOutcome& incline;
     double mu;
-    const char* tag;
+    std::string tag;
   } sets[] = {{r.shear_mu0, r.incline_mu0, 0.0, "mu0"}, {r.shear_muf, r.incline_muf, mu_f, tag_f}};
   for (const auto& set : sets) {
     const app::StzShearAnalysis a = app::analyse_stz_sweep(set.shear, set.mu, alpha_max_nu);
@@ -54,7 +53,6 @@ int main(int argc, char** argv) {
     cli.add_range("--alpha-fit-max-nu", alpha_max_nu, 0.0, 0.9,
                   "largest packing fraction in the alpha(nu) fit of the T/p closure", "dimensionless", true, true);
     const auto check = [&](app::CrossGeometrySettings& set) {
-      set.shear.mu_frictional = set.incline.mu_frictional;  // one frictional mu for both geometries
       // Fail before the runs if the alpha(nu) fit cannot have its 3 points.
       for (const auto* nus : {&set.shear.nu_frictionless, &set.shear.nu_frictional}) {
         int n = 0;

@@ -17,6 +17,7 @@
 # Called by the driver: gnuplot -e "datadir='...'; outstem='...'" plot.gp
 # The frictional tag (mu0.4 unless --mu-frictional changed it).
 ft = system("ls '".datadir."' | sed -n 's/^fit_\\(mu.*\\)[.]dat$/\\1/p' | grep -v '^mu0$' | head -1")
+mf = ft[3:*]
 s0 = datadir.'/stz_shear_mu0.dat'; s4 = datadir.'/stz_shear_'.ft.'.dat'
 c0 = datadir.'/curve_mu0.dat'; c4 = datadir.'/curve_'.ft.'.dat'
 i0 = datadir.'/stz_incline_mu0.dat'; i4 = datadir.'/stz_incline_'.ft.'.dat'
@@ -82,11 +83,11 @@ do for [fmt in 'png pdf'] {
        s0 using 9:13:10:14 with xyerrorbars pt 4 ps 1.0 lc rgb '#9999bb' \
          title sprintf('μ = 0, with STZ f(σ/p) vs row-by-row T/p: ratio %.3f', P0[26]), \
        s4 using 16:11:17:12 with xyerrorbars pt 7 ps 1.3 lc rgb red \
-         title sprintf('μ = 0.4, balance alone vs ⟨T⟩/⟨p⟩: ratio %.3f, RMS pull %.2g', P4[17], P4[18]), \
+         title sprintf('μ = %s, balance alone vs ⟨T⟩/⟨p⟩: ratio %.3f, RMS pull %.2g', mf, P4[17], P4[18]), \
        s4 using 16:13:17:14 with xyerrorbars pt 5 ps 1.3 lc rgb red \
-         title sprintf('μ = 0.4, with STZ f(σ/p) vs ⟨T⟩/⟨p⟩: ratio %.3f, RMS pull %.2g', P4[19], P4[20]), \
+         title sprintf('μ = %s, with STZ f(σ/p) vs ⟨T⟩/⟨p⟩: ratio %.3f, RMS pull %.2g', mf, P4[19], P4[20]), \
        s4 using 9:13:10:14 with xyerrorbars pt 5 ps 1.0 lc rgb '#cc9999' \
-         title sprintf('μ = 0.4, with STZ f(σ/p) vs row-by-row T/p: ratio %.3f', P4[26]), \
+         title sprintf('μ = %s, with STZ f(σ/p) vs row-by-row T/p: ratio %.3f', mf, P4[26]), \
        x with lines dt 2 lc rgb '#555555' title 'predicted = measured'
   unset logscale
 }

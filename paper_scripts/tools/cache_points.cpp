@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   return app::run_main("cache_points", argc, argv, [](app::Cli& cli) {
     auto& common = cli.common();
     // Only the cache is written: no figure folder, no plot.
-    for (const char* name : {"--out", "--no-plot"}) cli.app().remove_option(cli.app().get_option(name));
+    for (const char* name : {"--out", "--no-plot"}) cli.remove(name);
     app::CrossGeometrySettings s;
     s.frictional = true;
     app::add_cross_geometry_options(cli, s);

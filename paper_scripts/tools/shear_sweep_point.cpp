@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   return app::run_main("shear_sweep_point", argc, argv, [](app::Cli& cli) {
     auto& common = cli.common();
     // Only the cache is written: no figure folder, no plot.
-    for (const char* name : {"--out", "--no-plot"}) cli.app().remove_option(cli.app().get_option(name));
+    for (const char* name : {"--out", "--no-plot"}) cli.remove(name);
     app::SweepSettings s;
     app::add_sweep_options(cli, s);
     std::string sweep = "mu0";

@@ -119,6 +119,18 @@ void Cli::set_help(const std::string& name, const std::string& help, const std::
   throw std::logic_error("Cli::set_help: no option " + name);
 }
 
+void Cli::remove(const std::string& name) {
+  require_not_parsed(name);
+  const std::string lname = name.substr(name.find_first_not_of('-'));
+  for (auto it = entries_.begin(); it != entries_.end(); ++it)
+    if (it->opt->check_lname(lname)) {
+      app_.remove_option(it->opt);  // destroys the option: drop its entry with it
+      entries_.erase(it);
+      return;
+    }
+  throw std::logic_error("Cli::remove: no option " + name);
+}
+
 void Cli::add_real(const std::string& name, double& var, const std::string& help,
                    const std::string& units, std::function<std::string(double)> rule) {
   require_not_parsed(name);
@@ -241,6 +253,14 @@ void Cli::parse() {
   for (const auto& e : entries_)  // 5.
     if (e.opt->count() == 0)
       if (std::string err = e.check(); !err.empty()) throw CLI::ValidationError(e.opt->get_name(), err);
+  if (const CLI::Option* t = app_.get_option_no_throw("--threads"); t && t->count() > 0) {
+    const unsigned hw = resolve_threads(0);
+    if (common_.threads > kMaxThreadsPerCore * static_cast<long>(hw))
+      throw CLI::ValidationError("--threads", std::to_string(common_.threads) + " is far above this machine's " +
+                                                  std::to_string(hw) + " hardware threads: more than " +
+                                                  std::to_string(kMaxThreadsPerCore) +
+                                                  " per core only slow the solver down (0 = all cores)");
+  }
 }
 
 std::filesystem::path Cli::output_dir() {

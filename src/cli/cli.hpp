@@ -63,6 +63,9 @@ class Cli {
   // Replaces the help text and units of an option registered earlier (e.g. a
   // common option whose meaning is narrower in one driver).
   void set_help(const std::string& name, const std::string& help, const std::string& units = "");
+  // Withdraws an option registered earlier (a shared option set holds one a
+  // driver would not honour, e.g. --gamma-dot where the driver sets the rates).
+  void remove(const std::string& name);
 
   // apply(preset) sets preset-dependent defaults; runs in parse() step 2.
   void on_preset(std::function<void(const std::string& preset)> apply);
@@ -112,5 +115,10 @@ int run_main(const char* program, int argc, char** argv, std::function<int(Cli&)
 
 // requested > 0 is returned as is; 0 means all cores (at least 1).
 unsigned resolve_threads(int requested);
+
+// More threads than this per hardware thread only slow a run down (they
+// spin against each other): parse() refuses a --threads beyond it. A small
+// oversubscription stays allowed (4 threads on 2 cores give the same bits).
+inline constexpr int kMaxThreadsPerCore = 4;
 
 }  // namespace cdrheo::app

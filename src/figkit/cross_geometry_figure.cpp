@@ -16,8 +16,7 @@ void write_cross_geometry(FigureOutput& out, io::H5Writer& h5, const CrossGeomet
   write_incline_sweep_h5(h5, "/incline_mu0", r.incline_mu0);
   write_incline_sweep_table(out.file("incline_mu0.dat"), r.incline_mu0, hdr);
   if (s.frictional) {
-    char tag[32];
-    std::snprintf(tag, sizeof tag, "mu%g", s.incline.mu_frictional);
+    const std::string tag = friction_tag(s.incline.mu_frictional);
     write_sweep_h5(h5, std::string("/shear_") + tag, r.shear_muf);
     write_sweep_table(out.file(std::string("shear_") + tag + ".dat"), r.shear_muf, hdr);
     write_incline_sweep_h5(h5, std::string("/incline_") + tag, r.incline_muf);

@@ -1,6 +1,10 @@
 #include "figkit/figure_output.hpp"
 
+#include <cerrno>
+#include <chrono>
+#include <climits>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <unistd.h>
@@ -9,6 +13,45 @@
 #include "io/gnuplot.hpp"
 
 namespace cdrheo::app {
+
+namespace {
+
+std::string host_name() {
+  char h[HOST_NAME_MAX + 1] = {};
+  return ::gethostname(h, sizeof h) == 0 && h[0] ? h : "host";
+}
+
+// Staging folders are .staging-<host>-<pid>. A run killed before finish()
+// leaves its folder behind: this host's are removed once their process is
+// gone, another host's (a shared output folder on a cluster) once they are a
+// day old, the longest a folder lives is the writing at the end of one run.
+void remove_abandoned_staging(const std::filesystem::path& dir, const std::string& host) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string mine = ".staging-" + host + "-";
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(".staging-", 0) != 0 || !e.is_directory(ec)) continue;
+    bool abandoned = false;
+    if (name.rfind(mine, 0) == 0) {
+      const std::string pid = name.substr(mine.size());
+      const long p = pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos ? -1 : std::stol(pid);
+      abandoned = p > 0 && ::kill(static_cast<pid_t>(p), 0) != 0 && errno == ESRCH;
+    } else {
+      const auto age = fs::file_time_type::clock::now() - fs::last_write_time(e.path(), ec);
+      abandoned = !ec && age > std::chrono::hours(24);
+    }
+    if (abandoned) fs::remove_all(e.path(), ec);
+  }
+}
+
+}  // namespace
+
+std::string friction_tag(double mu) {
+  char tag[32];
+  std::snprintf(tag, sizeof tag, "mu%g", mu);
+  return tag;
+}
 
 FigureOutput::FigureOutput(Cli& cli, std::string name, std::string inputs, std::string figure_dir)
     : name_(std::move(name)), figure_dir_(std::move(figure_dir)), dir_(cli.output_dir()), no_plot_(cli.common().no_plot) {
@@ -19,9 +62,17 @@ FigureOutput::FigureOutput(Cli& cli, std::string name, std::string inputs, std::
   golden_.header = io::golden_header("preset=" + prov_.preset + " seed=" + std::to_string(prov_.seed) + " " + inputs,
                                      name_ + " (candidate)");
   if (!no_plot_) io::find_gnuplot();  // fail before the run, not after it
-  staging_ = dir_ / (".staging-" + std::to_string(::getpid()));
+  const std::string host = host_name();
+  remove_abandoned_staging(dir_, host);
+  staging_ = dir_ / (".staging-" + host + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(staging_);
-  std::filesystem::create_directory(staging_);
+}
+
+std::string FigureOutput::file(const std::string& leaf) const {
+  // Made at the first file, usually when the runs are over: a run killed
+  // before it has nothing to leave behind.
+  std::filesystem::create_directories(staging_);
+  return (staging_ / leaf).string();
 }
 
 FigureOutput::~FigureOutput() {
@@ -54,6 +105,7 @@ int FigureOutput::finish(double wall_seconds) {
     std::ofstream t(file("timing.txt"));
     t << "program " << name_ << "\npreset " << prov_.preset << "\nwall_seconds " << wall_seconds << "\n";
   }
+  std::filesystem::create_directories(staging_);
   for (const auto& e : std::filesystem::directory_iterator(staging_))
     std::filesystem::rename(e.path(), dir_ / e.path().filename());
   std::filesystem::remove(staging_);

@@ -13,6 +13,10 @@
 
 namespace cdrheo::app {
 
+// "mu0", "mu0.4": how groups, tables and golden keys name a friction
+// coefficient, from the value run.
+std::string friction_tag(double mu);
+
 class FigureOutput {
  public:
   // Call after cli.parse(): creates the output folder (default out/<name>).
@@ -24,8 +28,9 @@ class FigureOutput {
   const std::filesystem::path& dir() const { return dir_; }
   // Files are written into a staging folder and moved into dir() together by
   // finish(), so a run that fails half-way never mixes its files with those
-  // of an earlier run.
-  std::string file(const std::string& leaf) const { return (staging_ / leaf).string(); }
+  // of an earlier run. The folder is made at the first call; folders that
+  // killed runs left behind are removed by the next run (see the .cpp).
+  std::string file(const std::string& leaf) const;
   const io::Provenance& provenance() const { return prov_; }
   std::vector<std::string> header_lines() const { return io::provenance_lines(prov_); }
 

@@ -20,6 +20,8 @@ void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_opt
   cli.add_positive("--incline-dt", b.incline.dt, "incline time step", "sqrt(length/g); sqrt(<D>/g) = 1.183");
   cli.add_positive("--incline-t-max", b.t_max, "give up on a steady incline flow this long after the tilt",
                    "sqrt(length/g)");
+  cli.add_nonneg("--incline-t-min", b.t_min, "no incline steady/stopped verdict before this time after the tilt",
+                 "sqrt(length/g)");
   cli.add_positive("--incline-t-avg", b.t_avg, "incline averaging time once steady", "sqrt(length/g)");
   cli.add_positive("--incline-block-time", b.block_time, "incline profile block length for error bars",
                    "sqrt(length/g)");

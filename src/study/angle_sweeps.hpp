@@ -26,7 +26,7 @@ struct InclineSweepSettings {
   std::string thetas_mu0_text, thetas_mu_text;
 };
 
-// --incline-H --incline-Lx --incline-dt --incline-t-max --incline-t-avg
+// --incline-H --incline-Lx --incline-dt --incline-t-max --incline-t-min --incline-t-avg
 // --incline-block-time --incline-bulk-margin --incline-tol --incline-max-sweeps
 // --thetas-mu0 --thetas-mu --mu-frictional, preset-aware (all incline ones
 // prefixed --incline-, beside the shear sweep's options), and --cache unless

@@ -7,8 +7,8 @@
 namespace cdrheo::app {
 
 void add_incline_options(Cli& cli, InclinePoint& pt) {
-  cli.common();  // --threads must exist to be described
-  cli.set_help("--threads", "worker threads: unused, one incline run is serial", "");
+  cli.common();
+  cli.remove("--threads");  // one incline run is serial: no thread count to honour
   cli.add_range("--theta", pt.incline.theta_deg, 0.0, 90.0, "incline angle", "degrees", false, true);
   cli.add_nonneg("--mu", pt.incline.mu, "Coulomb friction coefficient (grains and base)", "dimensionless");
   cli.add_positive("--H", pt.pile.H_D, "pile height (sets the number of grains at the fill packing fraction)",

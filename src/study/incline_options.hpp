@@ -11,7 +11,8 @@ namespace cdrheo::app {
 
 // --theta --mu --H --Lx --dt --settle-dt --tol --max-sweeps --relax --skin
 // --t-max --t-min --t-avg --block-time --steady-tol --accel-tol --series-dt
-// --sample-every --slab --bulk-margin --fill --ke-rest --ke-flow, bound to pt.
+// --sample-every --slab --bulk-margin --fill --ke-rest --ke-flow, bound to pt;
+// withdraws the common --threads (an incline run is serial).
 void add_incline_options(Cli& cli, InclinePoint& pt);
 
 // After parsing: the seed from the common options; consistency checks

@@ -5,12 +5,14 @@
 # --seed --threads --quiet; the others (report, layout check, golden_compare)
 # need no preset or seed. The tools that write only the point cache
 # (cache_points, shear_sweep_point) list all of them but --out, which they
-# must not offer (it would be ignored).
+# must not offer (it would be ignored); the single-run incline drivers, which
+# run serially, list all of them but --threads, which they must not offer.
 # Usage: tests/cli/check_help.sh BUILD_DIR
 set -uo pipefail
 build=${1:?build dir}
 common=(--preset --out --seed --threads --quiet)
 cache_only=" cache_points shear_sweep_point "
+serial=" fig02_toruspic fig08_inclineprofs "
 fail=0 n=0
 while read -r exe; do
   name=$(basename "$exe")
@@ -25,6 +27,8 @@ while read -r exe; do
       grep -q -E -- "(^|[ ,])$opt( |,|=|$)" <<<"$help" && listed=1
       if [ "$opt" = --out ] && [[ "$cache_only" == *" $name "* ]]; then
         [ "$listed" -eq 0 ] || { echo "check_help: $name writes only the cache but offers --out"; fail=1; }
+      elif [ "$opt" = --threads ] && [[ "$serial" == *" $name "* ]]; then
+        [ "$listed" -eq 0 ] || { echo "check_help: $name runs serially but offers --threads"; fail=1; }
       elif [ "$listed" -eq 0 ]; then
         echo "check_help: $name --help lacks $opt"; fail=1
       fi
