@@ -31,11 +31,7 @@ int run_sweep_figure(Cli& cli, const SweepFigure& fig) {
                 s.nu_frictionless.size(), fig.frictional ? s.nu_frictional.size() : 0);
   FigureOutput out(cli, fig.name, inputs, fig.figure_dir);
 
-  SweepOptions so;
-  so.cache_dir = s.cache_dir;
-  so.threads = resolve_threads(common.threads);
-  so.quiet = common.quiet;
-  so.label = fig.name.substr(0, 5);
+  const SweepOptions so = sweep_run_options(s, common, fig.name.substr(0, 5));
   // Both sweeps as one list, so the threads share all the points.
   std::vector<ShearPoint> pts = density_sweep(s, false);
   const std::size_t n0 = pts.size();

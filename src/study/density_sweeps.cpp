@@ -41,4 +41,13 @@ ShearPoint sweep_point_at(const SweepSettings& s, bool frictional, double nu) {
   return *best;
 }
 
+SweepOptions sweep_run_options(const SweepSettings& s, const CommonOptions& common, const std::string& label) {
+  SweepOptions so;
+  so.cache_dir = s.cache_dir;
+  so.threads = resolve_threads(common.threads);
+  so.quiet = common.quiet;
+  so.label = label;
+  return so;
+}
+
 }  // namespace cdrheo::app

@@ -26,6 +26,10 @@ void add_sweep_options(Cli& cli, SweepSettings& s);
 // The points of one friction coefficient (mu = 0 or the frictional one).
 std::vector<ShearPoint> density_sweep(const SweepSettings& s, bool frictional);
 
+// How a driver runs sweep points: in the cache folder, on the threads of
+// --threads, quiet with --quiet, `label` naming the progress lines.
+SweepOptions sweep_run_options(const SweepSettings& s, const CommonOptions& common, const std::string& label);
+
 // The sweep point closest to nu (for figures that show one point of it).
 ShearPoint sweep_point_at(const SweepSettings& s, bool frictional, double nu);
 
