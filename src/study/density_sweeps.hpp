@@ -34,6 +34,10 @@ struct DensitySweeps {
 };
 DensitySweeps run_density_sweeps(const SweepSettings& s, bool frictional, const SweepOptions& opt);
 
+// How a driver runs sweep points: in the cache folder, on the threads of
+// --threads, quiet with --quiet, `label` naming the progress lines.
+SweepOptions sweep_run_options(const SweepSettings& s, const CommonOptions& common, const std::string& label);
+
 // The sweep point closest to nu (for figures that show one point of it).
 ShearPoint sweep_point_at(const SweepSettings& s, bool frictional, double nu);
 
