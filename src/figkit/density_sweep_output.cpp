@@ -1,15 +1,11 @@
 #include "figkit/density_sweep_output.hpp"
 
 #include "io/table.hpp"
+#include "store/shear_record.hpp"
 
 namespace cdrheo::app {
 
-const std::vector<std::string>& sweep_quantities() {
-  static const std::vector<std::string> q = {"p_over_gd2", "sigma_over_gd2", "T_over_gd2",      "sigma_over_p",
-                                             "gd_over_sqrtT", "T_over_p",     "N1",              "alpha",
-                                             "inertial_number", "sweeps"};
-  return q;
-}
+const std::vector<std::string>& sweep_quantities() { return shear_steady_names(); }
 
 namespace {
 

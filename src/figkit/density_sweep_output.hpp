@@ -9,7 +9,8 @@
 
 namespace cdrheo::app {
 
-// The steady quantities written for every point, in this order.
+// The steady quantities written for every point, in this order: those a
+// shear point stores (shear_steady_names(), store/shear_record.hpp).
 const std::vector<std::string>& sweep_quantities();
 
 // Table: nu mu N trusted, then <q> <q>_err for every quantity, capped_fraction,

@@ -3,15 +3,22 @@
 // (as a canonical key), the series, steady values, diagnostics and a few
 // configurations. A point whose key (inputs + code version) is unchanged is
 // read back instead of recomputed.
+// Its fields (a figure's layout and the cache file) are described once, in
+// store/shear_schema.hpp, which the writers and the reader below walk.
 #include <optional>
 #include <string>
+#include <vector>
 
-#include "run/shear_point.hpp"
 #include "io/h5file.hpp"
 #include "run/point_keys.hpp"
+#include "run/shear_point.hpp"
 #include "run/state_io.hpp"
 
 namespace cdrheo::app {
+
+// The steady quantities of a shear point (ShearPointResult::steady), in the
+// order the tables list them: the names its record stores and reads back.
+const std::vector<std::string>& shear_steady_names();
 
 // Writes params, series (raw and invariant), steady values and diagnostics
 // under `group` ("/" or e.g. "/gd_1e-2").
