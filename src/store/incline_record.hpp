@@ -5,6 +5,8 @@
 // a point serves every consumer: the angle sweeps (figures 9, 10, 14) read
 // its summary, the single-run figures (2, 8) the full result, so the
 // paper's 12 degree frictionless point is computed once for all five.
+// Its fields (a figure's layout and the cache file) are described once, in
+// store/incline_schema.hpp, which the writers and the reader below walk.
 #include <string>
 #include <utility>
 #include <vector>

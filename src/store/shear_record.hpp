@@ -12,7 +12,6 @@
 #include "io/h5file.hpp"
 #include "run/point_keys.hpp"
 #include "run/shear_point.hpp"
-#include "run/state_io.hpp"
 
 namespace cdrheo::app {
 
