@@ -11,14 +11,6 @@
 
 namespace cdrheo::app {
 
-// Former hand-written writers and readers, for the records not yet on a schema.
-void write_grains(io::H5Writer& h5, const std::string& group, const Grains& g);
-Grains read_grains(const io::H5Reader& h5, const std::string& group);
-void write_series(io::H5Writer& h5, const std::string& group, const ShearSeries& s);
-ShearSeries read_series(const io::H5Reader& h5, const std::string& group);
-void write_snapshots(io::H5Writer& h5, const std::string& group, const std::vector<Snapshot>& snaps);
-std::vector<Snapshot> read_snapshots(const io::H5Reader& h5, const std::string& group);
-
 // After a reader has walked grain_fields: the arrays must agree in length
 // (else Error naming the file and the group); mass and inertia follow from r.
 void finish_read_grains(Grains& g, const std::string& file, const std::string& group);
