@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "contact/contact_velocity.hpp"
 #include "contact/nlgs.hpp"
 #include "base/error.hpp"
 
@@ -66,9 +67,9 @@ void contact_velocities(const Fc2dSystem& s, std::vector<double>& un, std::vecto
   ut.resize(c.size());
   for (std::size_t k = 0; k < c.size(); ++k) {
     const auto a = c.i[k], b = c.j[k];
-    const double dvx = g.vx[b] - g.vx[a], dvy = g.vy[b] - g.vy[a];
-    un[k] = dvx * c.nx[k] + dvy * c.ny[k] + c.bias_n[k];
-    ut[k] = -dvx * c.ny[k] + dvy * c.nx[k] - g.w[a] * g.r[a] - g.w[b] * g.r[b] + c.bias_t[k];
+    const RelativeVelocity u = relative_velocity(g, a, b, c.nx[k], c.ny[k]);
+    un[k] = u.normal() + c.bias_n[k];
+    ut[k] = u.tangential(g.w[a], g.r[a], g.w[b], g.r[b]) + c.bias_t[k];
   }
 }
 

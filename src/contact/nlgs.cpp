@@ -4,6 +4,8 @@
 #include <atomic>
 #include <cmath>
 
+#include "contact/contact_velocity.hpp"
+
 namespace cdrheo {
 
 void prepare_delassus(ContactSet& c, const Grains& g, bool friction) {
@@ -59,14 +61,14 @@ struct Sweeper {
     for (std::size_t k = begin; k < end; ++k) {
       const std::uint32_t a = ci[k], b = cj[k];
       const double nx = nxs[k], ny = nys[k];
-      const double dvx = vx[b] - vx[a], dvy = vy[b] - vy[a];
-      const double un = dvx * nx + dvy * ny + bn[k];
+      const RelativeVelocity u = relative_velocity(vx, vy, a, b, nx, ny);
+      const double un = u.normal() + bn[k];
       const double pn_old = pn[k];
       const double pn_new = std::max(0.0, pn_old - om * un * iwn[k]);
       const double dpn = pn_new - pn_old;
       double dpx = dpn * nx, dpy = dpn * ny;
       if constexpr (Friction) {
-        const double ut = -dvx * ny + dvy * nx - w[a] * r[a] - w[b] * r[b] + bt[k];
+        const double ut = u.tangential(w[a], r[a], w[b], r[b]) + bt[k];
         const double bound = mu * pn_new;
         const double pt_old = pt[k];
         const double pt_new = std::clamp(pt_old - om * ut * iwt[k], -bound, bound);

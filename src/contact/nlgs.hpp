@@ -3,7 +3,8 @@
 //
 // For each contact the local problem is solved exactly: for disks the 2x2
 // Delassus block is diagonal (W_nt = 0), so Signorini with gap anticipation
-// fixes P_n, then Coulomb clamps P_t to [-mu P_n, mu P_n]:
+// fixes P_n, then Coulomb clamps P_t to [-mu P_n, mu P_n] (u = H v plus the
+// bias, H v as defined in contact/contact_velocity.hpp):
 //   u_n = (v_j - v_i).n + bias_n,        P_n <- max(0, P_n - u_n / W_nn)
 //   u_t = (v_j - v_i).t - w_i r_i - w_j r_j + bias_t,
 //                                        P_t <- clamp(P_t - u_t / W_tt, +-mu P_n)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "base/error.hpp"
+#include "contact/contact_velocity.hpp"
 #include "core/material.hpp"
 #include "contact/stripes.hpp"
 #include "core/grain_order.hpp"
@@ -204,12 +205,12 @@ void SimpleShear::contact_velocities(std::vector<double>& un, std::vector<double
   un.resize(c_.size());
   ut.resize(c_.size());
   const double gd = p_.gamma_dot;
+  const bool fr = frictional();
   for (std::size_t k = 0; k < c_.size(); ++k) {
     const auto a = c_.i[k], b = c_.j[k];
-    const double nx = c_.nx[k], ny = c_.ny[k];
-    const double dvx = g_.vx[b] - g_.vx[a], dvy = g_.vy[b] - g_.vy[a];
-    un[k] = dvx * nx + dvy * ny + gd * c_.dy[k] * nx;
-    ut[k] = frictional() ? -dvx * ny + dvy * nx - g_.w[a] * g_.r[a] - g_.w[b] * g_.r[b] + c_.bias_t[k] : 0.0;
+    const RelativeVelocity u = relative_velocity(g_, a, b, c_.nx[k], c_.ny[k]);
+    un[k] = u.normal() + gd * c_.dy[k] * c_.nx[k];
+    ut[k] = fr ? u.tangential(g_.w[a], g_.r[a], g_.w[b], g_.r[b]) + c_.bias_t[k] : 0.0;
   }
 }
 
