@@ -43,7 +43,7 @@ ShearSampler::ShearSampler(SimpleShear& sim, int every, bool energy)
 ShearSampler::~ShearSampler() { sim_.set_observer({}); }
 
 void ShearSampler::after_step() {
-  const StepReport& r = sim_.last();
+  const ShearStepReport& r = sim_.last();
   const Tensor2& kin = kin_;
   Tensor2 tot = kin;
   tot += con_;

@@ -25,20 +25,20 @@ void check_incline_params(const InclineParams& p) {
   if (!(p.theta_deg > -90 && p.theta_deg < 90)) throw Error("incline angle " + fmt(p.theta_deg) + " deg is outside (-90, 90)");
   if (!(p.g > 0) || !std::isfinite(p.g)) throw Error("gravity g must be positive and finite");
   if (!(p.dt > 0) || !std::isfinite(p.dt)) throw Error("time step dt must be positive and finite");
-  if (!(p.mu >= 0) || !std::isfinite(p.mu)) throw Error("friction coefficient mu must be >= 0");
-  if (!(p.tol > 0)) throw Error("solver tolerance must be positive");
-  if (p.max_sweeps < 1) throw Error("sweep cap must be at least 1");
-  if (!(p.relax > 0 && p.relax < 2)) throw Error("over-relaxation " + fmt(p.relax) + " is outside (0, 2)");
-  if (!(p.skin > 0) || !std::isfinite(p.skin)) throw Error("Verlet skin must be positive");
+  check_solver_params(p.mu, p.tol, p.max_sweeps, p.relax, p.skin);
 }
 
+namespace {
+
+const InclineParams& checked(const InclineParams& p) {
+  check_incline_params(p);
+  return p;
+}
+
+}  // namespace
+
 Incline::Incline(const InclineParams& p, Grains grains, PeriodicStrip strip)
-    : p_(p), g_(std::move(grains)), strip_(strip), verlet_(p.skin) {
-  check_incline_params(p_);
-  solver_.tol = p_.tol;
-  solver_.max_sweeps = p_.max_sweeps;
-  solver_.mu = p_.mu;
-  solver_.relax = p_.relax;
+    : ContactDynamicsStep(checked(p), std::move(grains)), p_(p), strip_(strip) {
   for (std::size_t k = 0; k < g_.size(); ++k) {
     if (g_.inv_m[k] == 0.0) {
       if (g_.inv_I[k] != 0.0) throw Error("grain " + std::to_string(k) + " has infinite mass but finite inertia");
@@ -75,33 +75,16 @@ void Incline::set_tol(double tol) {
   solver_.tol = tol;
 }
 
-void Incline::step() {
-  last_ = InclineStepReport{};
-  if (observer_.start) observer_.start(*this);
-  update_contacts();
-  free_flight();
-  apply_impulses(c_, g_, frictional());  // warm start
-  solve();
-  if (observer_.solved) observer_.solved(*this);
-  integrate();
-  ++steps_;
-  time_ += p_.dt;
-}
-
 // The Verlet criterion looks back (displacements so far); a pair missed by
 // the list could also close during the coming step, by at most 2 dt
 // (v_max + g dt) before the impulses act. Rebuilding when that would exceed
 // the skin keeps every pair that can touch in the solver even when a grain
 // moves a good fraction of the skin per step (deposition, fast surface).
-void Incline::update_contacts() {
+bool Incline::needs_rebuild() const {
   double v2 = 0.0;
   for (std::size_t k = 0; k < g_.size(); ++k) v2 = std::max(v2, g_.vx[k] * g_.vx[k] + g_.vy[k] * g_.vy[k]);
   const double ahead = p_.dt * (std::sqrt(v2) + p_.dt * p_.g);
-  if (verlet_.needs_rebuild() || 2.0 * (verlet_.max_displacement() + ahead) >= verlet_.skin()) {
-    rebuild_contacts();
-    last_.rebuilt = true;
-  }
-  contact_geometry();
+  return verlet_.needs_rebuild() || 2.0 * (verlet_.max_displacement() + ahead) >= verlet_.skin();
 }
 
 // New pair list without the pairs of two fixed grains (their impulse could
@@ -182,11 +165,7 @@ void Incline::free_flight() {
   }
 }
 
-void Incline::solve() {
-  const SolveResult r = nlgs_solve(c_, g_, solver_);
-  last_.sweeps = r.sweeps;
-  last_.converged = r.converged;
-  last_.residual = r.residual;
+void Incline::after_solve() {
   std::size_t active = 0;
   for (std::size_t k = 0; k < c_.size(); ++k) active += c_.pn[k] > 0;
   last_.active = active;
@@ -201,6 +180,7 @@ void Incline::integrate() {
     strip_.wrap(g_.x[k]);
   }
   verlet_.note_step(g_, dt, 0.0);
+  time_ += dt;
 }
 
 double Incline::kinetic_energy() const {

@@ -12,28 +12,24 @@
 // time sqrt(<D>/g) is 1.1832 of these units. The hard-disk dynamics has no
 // other scale, so every dimensionless result is independent of g.
 //
-// One step, as named stages:
-//   1. update_contacts  Verlet list (rebuilt when needed; pairs of two fixed
-//                       grains dropped), geometry, bias_n = gap/dt, bias_t = 0
-//   2. free_flight      v += dt g for the mobile grains (exact: no other force)
-//   3. warm_start       last step's impulses of persisting contacts
-//   4. solve            NLGS (src/contact/nlgs.hpp, unchanged)
-//   5. observe          the observer's `solved` (scene/step_observer.hpp):
-//                       start-of-step positions, this step's impulses and
-//                       end-of-step velocities
-//   6. integrate        x += dt v, wrap in x
+// The step is that of scene/contact_dynamics_step.hpp with
+//   update_contacts  Verlet list rebuilt when its criterion or the look ahead
+//                    asks (pairs of two fixed grains dropped, contacts from
+//                    the top of the pile down), geometry, bias_n = gap/dt,
+//                    bias_t = 0
+//   free_flight      v += dt g for the mobile grains (exact: no other force)
+//   integrate        x += dt v, wrap in x; the clock advances
+// and the active contacts counted after the solve. The observer's `solved`
+// sees the start-of-step positions, this step's impulses and the end-of-step
+// velocities.
 // mu = 0 takes the frictionless path: no tangential impulse, no rotation.
 #include <cstdint>
-#include <functional>
 #include <string>
 
-#include "contact/contact_set.hpp"
-#include "contact/nlgs.hpp"
-#include "contact/verlet_list.hpp"
 #include "core/grains.hpp"
 #include "core/material.hpp"
 #include "core/periodic_strip.hpp"
-#include "scene/step_observer.hpp"
+#include "scene/contact_dynamics_step.hpp"
 
 namespace cdrheo {
 
@@ -52,17 +48,10 @@ struct InclineParams {
 // Throws cdrheo::Error naming the first bad parameter.
 void check_incline_params(const InclineParams& p);
 
-struct InclineStepReport {
-  int sweeps = 0;
-  bool converged = true;
-  double residual = 0.0;
-  double min_gap = 0.0;      // most negative gap at the start of the step
-  std::size_t contacts = 0;  // pairs in the solver
-  std::size_t active = 0;    // with P_n > 0 after the solve
-  bool rebuilt = false;      // the Verlet list was rebuilt this step
-};
+// What one step did: StepReport, with the active contacts counted after the solve.
+using InclineStepReport = StepReport;
 
-class Incline {
+class Incline : public ContactDynamicsStep<Incline> {
  public:
   // Grains with inv_m == 0 are fixed: they must also have inv_I == 0; their
   // velocities are set to zero. Positions are wrapped into the strip.
@@ -71,19 +60,8 @@ class Incline {
   // Tilts the base: gravity becomes g (sin theta, -cos theta).
   void set_angle_deg(double theta_deg);
 
-  void step();
-
-  // Called at the start of every step and in stage 5 (empty: none).
-  void set_observer(StepObserver<Incline> obs) { observer_ = std::move(obs); }
-
   const InclineParams& params() const { return p_; }
-  const Grains& grains() const { return g_; }
-  Grains& grains_mut() { return g_; }
-  const ContactSet& contacts() const { return c_; }
   const PeriodicStrip& strip() const { return strip_; }
-  const VerletList& verlet() const { return verlet_; }
-  const InclineStepReport& last() const { return last_; }
-  bool frictional() const { return p_.mu > 0; }
   bool fixed(std::size_t k) const { return g_.inv_m[k] == 0.0; }
   std::size_t n_fixed() const { return n_fixed_; }
   std::size_t n_mobile() const { return g_.size() - n_fixed_; }
@@ -94,7 +72,6 @@ class Incline {
   void set_tol(double tol);
   double gx() const { return gx_; }
   double gy() const { return gy_; }
-  std::int64_t steps() const { return steps_; }
   double time() const { return time_; }  // sum of the steps' dt
 
   // Kinetic energy (translation, plus rotation when frictional) and flow
@@ -104,25 +81,20 @@ class Incline {
   double flow_rate() const;
 
  private:
-  void update_contacts();
+  friend class ContactDynamicsStep<Incline>;
+  // The stages (scene/contact_dynamics_step.hpp).
+  bool needs_rebuild() const;
   void rebuild_contacts();
   void contact_geometry();
   void free_flight();
-  void solve();
+  void after_solve();
   void integrate();
 
   InclineParams p_;
-  Grains g_;
   PeriodicStrip strip_;
-  VerletList verlet_;
-  ContactSet c_;
-  SolverParams solver_;
   double gx_ = 0, gy_ = -1;
   std::size_t n_fixed_ = 0;
-  std::int64_t steps_ = 0;
   double time_ = 0.0;
-  InclineStepReport last_;
-  StepObserver<Incline> observer_;
 };
 
 // ---- Building a pile ---------------------------------------------------------

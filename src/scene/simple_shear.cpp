@@ -5,46 +5,37 @@
 
 #include "base/error.hpp"
 #include "contact/contact_velocity.hpp"
-#include "core/material.hpp"
+#include "contact/nlgs.hpp"
 #include "contact/stripes.hpp"
 #include "core/grain_order.hpp"
+#include "core/material.hpp"
 
 namespace cdrheo {
 
-SimpleShear::SimpleShear(const ShearParams& p, Grains grains, LeesEdwardsCell cell)
-    : p_(p), g_(std::move(grains)), cell_(cell), verlet_(p.skin) {
-  if (!(p_.gamma_dot >= 1e-100 && p_.gamma_dot <= 1e100))
-    throw Error("gamma_dot = " + std::to_string(p_.gamma_dot) +
+void check_shear_params(const ShearParams& p) {
+  if (!(p.gamma_dot >= 1e-100 && p.gamma_dot <= 1e100))
+    throw Error("gamma_dot = " + std::to_string(p.gamma_dot) +
                 " is outside [1e-100, 1e100]: stresses scale as gamma_dot^2 and would overflow or underflow");
-  if (!(p_.dstrain > 0) || !std::isfinite(p_.dstrain)) throw Error("strain step dt*gamma_dot must be positive");
-  if (!(p_.mu >= 0)) throw Error("friction coefficient mu must be >= 0");
-  if (!(p_.tol > 0)) throw Error("solver tolerance must be positive");
-  if (p_.max_sweeps < 1) throw Error("sweep cap must be at least 1");
-  dt_ = p_.dstrain / p_.gamma_dot;
-  solver_.tol = p_.tol;
-  solver_.max_sweeps = p_.max_sweeps;
-  solver_.mu = p_.mu;
-  solver_.relax = p_.relax;
-  if (p_.threads > 1) pool_ = std::make_shared<WorkerPool>(p_.threads);
+  if (!(p.dstrain > 0) || !std::isfinite(p.dstrain)) throw Error("strain step dt*gamma_dot must be positive");
+  check_solver_params(p.mu, p.tol, p.max_sweeps, p.relax, p.skin);
+}
+
+namespace {
+
+const ShearParams& checked(const ShearParams& p) {
+  check_shear_params(p);
+  return p;
+}
+
+}  // namespace
+
+SimpleShear::SimpleShear(const ShearParams& p, Grains grains, LeesEdwardsCell cell)
+    : ContactDynamicsStep(checked(p), std::move(grains), p.threads), p_(p), cell_(cell),
+      dt_(p.dstrain / p.gamma_dot) {
   if (!frictional()) std::fill(g_.w.begin(), g_.w.end(), 0.0);
 }
 
 double SimpleShear::packing_fraction() const { return total_disk_area(g_) / cell_.area(); }
-
-void SimpleShear::step() {
-  last_ = StepReport{};
-  if (observer_.start) observer_.start(*this);
-  if (want_energy_) last_.sllod_work = 0.0;
-  update_contacts();
-  free_flight();
-  if (want_energy_) contact_velocities(un_free_, ut_free_);
-  apply_impulses(c_, g_, frictional());  // warm start
-  solve();
-  if (want_energy_) energy_ledger();
-  if (observer_.solved) observer_.solved(*this);
-  integrate();
-  ++steps_;
-}
 
 ShearState SimpleShear::save_state() const {
   return {steps_, cell_.L(), cell_.offset(), g_, c_.i, c_.j, c_.pn, c_.pt, c_.class_begin, c_.phase_begin,
@@ -69,11 +60,6 @@ void SimpleShear::load_state(const ShearState& s) {
   c_.phase_begin = s.phase_begin;
   prepare_delassus(c_, g_, frictional());
   verlet_.restore(s.verlet);
-}
-
-void SimpleShear::update_contacts() {
-  if (verlet_.needs_rebuild()) rebuild_contacts();
-  contact_geometry();
 }
 
 // Grains in spatial order first (rows nested in the solver's stripes, see
@@ -182,13 +168,6 @@ void SimpleShear::free_flight() {
   for (std::size_t k = 0; k < g_.size(); ++k) g_.vx[k] -= h * g_.vy[k];
 }
 
-void SimpleShear::solve() {
-  const SolveResult r = nlgs_solve(c_, g_, solver_, pool_.get());
-  last_.sweeps = r.sweeps;
-  last_.converged = r.converged;
-  last_.residual = r.residual;
-}
-
 void SimpleShear::integrate() {
   const double h = p_.dstrain;
   for (std::size_t k = 0; k < g_.size(); ++k) {
@@ -198,6 +177,16 @@ void SimpleShear::integrate() {
   cell_.shear_by(h);
   for (std::size_t k = 0; k < g_.size(); ++k) cell_.wrap(g_.x[k], g_.y[k]);
   verlet_.note_step(g_, dt_, h);
+}
+
+// The energy ledger's two looks at the contact velocities: after the free
+// flight, and at the end of the step.
+void SimpleShear::before_warm_start() {
+  if (want_energy_) contact_velocities(un_free_, ut_free_);
+}
+
+void SimpleShear::after_solve() {
+  if (want_energy_) energy_ledger();
 }
 
 // Relative velocities at each contact, affine and streaming parts included.
