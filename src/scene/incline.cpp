@@ -289,6 +289,28 @@ void insert_in_column(Grains& g, std::size_t first, const PeriodicStrip& strip, 
   }
 }
 
+// The mobile grains from the top down, then the base (positions, radii,
+// masses; the velocities zero).
+Grains top_down_on_base(const Grains& mob, const Grains& base) {
+  const std::size_t n = mob.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return mob.y[a] > mob.y[b]; });
+  Grains g;
+  g.resize(n + base.size());
+  auto copy = [&](const Grains& from, std::size_t src, std::size_t dst) {
+    g.x[dst] = from.x[src];
+    g.y[dst] = from.y[src];
+    g.r[dst] = from.r[src];
+    g.m[dst] = from.m[src];
+    g.inv_m[dst] = from.inv_m[src];
+    g.inv_I[dst] = from.inv_I[src];
+  };
+  for (std::size_t k = 0; k < n; ++k) copy(mob, order[k], k);
+  for (std::size_t k = 0; k < base.size(); ++k) copy(base, k, n + k);
+  return g;
+}
+
 }  // namespace
 
 Incline make_settled_pile(const PileOptions& opt, const InclineParams& params, const Material& mat,
@@ -312,28 +334,11 @@ Incline make_settled_pile(const PileOptions& opt, const InclineParams& params, c
   double mean_y = 0;
   for (std::size_t k = 0; k < n; ++k) mean_y += mob.y[k] / static_cast<double>(n);
 
-  // Top down, then the base.
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return mob.y[a] > mob.y[b]; });
-  Grains g;
-  g.resize(n + base.size());
-  auto copy = [&](const Grains& from, std::size_t src, std::size_t dst) {
-    g.x[dst] = from.x[src];
-    g.y[dst] = from.y[src];
-    g.r[dst] = from.r[src];
-    g.m[dst] = from.m[src];
-    g.inv_m[dst] = from.inv_m[src];
-    g.inv_I[dst] = from.inv_I[src];
-  };
-  for (std::size_t k = 0; k < n; ++k) copy(mob, order[k], k);
-  for (std::size_t k = 0; k < base.size(); ++k) copy(base, k, n + k);
-
   InclineParams p = params;
   p.theta_deg = 0.0;  // gravity normal to the base while the pile settles
   if (opt.settle_dt > 0) p.dt = opt.settle_dt;
   if (opt.settle_tol > 0) p.tol = opt.settle_tol;
-  Incline sim(p, std::move(g), strip);
+  Incline sim(p, top_down_on_base(mob, base), strip);
   const double m_mean = 4.0 * mat.mean_r2();
   const double ke_unit = m_mean * p.g * D * static_cast<double>(n);
   const double t_fall = std::sqrt(2.0 * (y_lo + column) / p.g);
