@@ -8,16 +8,11 @@
 #include "base/error.hpp"
 #include "base/format.hpp"
 #include "measure/block_average.hpp"
+#include "measure/statistics.hpp"
 
 namespace cdrheo::app {
 
 namespace {
-
-double mean_of(const std::vector<double>& x) {
-  double s = 0;
-  for (double v : x) s += v;
-  return x.empty() ? std::numeric_limits<double>::quiet_NaN() : s / static_cast<double>(x.size());
-}
 
 // Derived per-slab columns of one set of profiles.
 std::map<std::string, std::vector<double>> derived(const measure::Profiles& P, double gx, double gy) {
@@ -116,7 +111,7 @@ void find_bulk(const measure::Profiles& P, const InclinePoint& pt, const std::st
                   " <D> away from both the base and the surface (raise H or lower the bulk margin)");
     std::vector<double> nus;
     for (int s : r.bulk_slabs) nus.push_back(P.nu[s]);
-    nu_ref = mean_of(nus);
+    nu_ref = measure::mean(nus);
   }
 }
 

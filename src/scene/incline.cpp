@@ -4,22 +4,12 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
-#include <sstream>
 
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "core/rng.hpp"
 
 namespace cdrheo {
-
-namespace {
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 void check_incline_params(const InclineParams& p) {
   if (!(p.theta_deg > -90 && p.theta_deg < 90)) throw Error("incline angle " + fmt(p.theta_deg) + " deg is outside (-90, 90)");

@@ -3,23 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "contact/contact_set.hpp"
 #include "contact/nlgs.hpp"
 #include "contact/verlet_list.hpp"
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "core/rng.hpp"
 
 namespace cdrheo {
 
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Random sequential insertion with a coarse grid of already placed grains.
 void insert_randomly(Grains& g, const LeesEdwardsCell& cell, Rng& rng) {
