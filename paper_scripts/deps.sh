@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages cdrheo needs (as root), or prints the command.
+# universal-ctags serves the code-size check of `make test` (paper_scripts/code_size.sh).
 # Extra packages after the options are added to the list (`make bench-peers`
 # passes the peers' lammps and libsiconos-numerics-dev that way).
 # Usage: paper_scripts/deps.sh [--check] [EXTRA_PACKAGE...]
@@ -8,7 +9,7 @@ check=
 if [ "${1:-}" = "--check" ]; then check=1; shift; fi
 pkgs=(cmake g++ make pkg-config git
       libeigen3-dev libgsl-dev libhdf5-dev hdf5-tools
-      libgtest-dev libcli11-dev gnuplot-nox "$@")
+      libgtest-dev libcli11-dev gnuplot-nox universal-ctags "$@")
 # Installed without their recommends: headless Chromium checks the report page
 # and prints it to PDF; its recommends (systemd, avahi, ...) are not needed.
 lean_pkgs=(chromium)

@@ -113,6 +113,20 @@ if(CDRHEO_BASH)
            COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/sources/check_layers.sh --selftest ${CMAKE_SOURCE_DIR})
   set_tests_properties(layers layers_selftest PROPERTIES LABELS unit TIMEOUT 60)
 endif()
+# The house rules on size: drivers <= 150 lines, functions <= 80 (named
+# exceptions in paper_scripts/size_exceptions.txt), README <= 250 lines.
+if(CDRHEO_BASH)
+  add_test(NAME code_size COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/paper_scripts/code_size.sh --check ${CMAKE_SOURCE_DIR})
+  set_tests_properties(code_size PROPERTIES LABELS unit TIMEOUT 120)
+endif()
+# The output comparison the restructurings are checked with: a tree equals
+# itself with other provenance, and a changed value, table or missing file is found.
+if(CDRHEO_BASH)
+  add_test(NAME compare_outputs
+           COMMAND ${CDRHEO_BASH} ${CMAKE_SOURCE_DIR}/tests/figures/check_compare_outputs.sh
+                   ${CMAKE_SOURCE_DIR}/paper_scripts/compare_outputs.sh ${CMAKE_BINARY_DIR}/golden_out)
+  set_tests_properties(compare_outputs PROPERTIES LABELS report TIMEOUT 300 FIXTURES_REQUIRED golden_outputs)
+endif()
 # make figures' runner: a failing driver is marked, the others still run.
 if(TARGET report AND CDRHEO_BASH)
   add_test(NAME run_figures_failure
