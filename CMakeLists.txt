@@ -18,6 +18,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 QUIET CONFIG)
+find_package(tomlplusplus REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -85,6 +86,10 @@ add_dependencies(cdrheo_io cdrheo_version)
 if(TARGET CLI11::CLI11)
   target_link_libraries(cdrheo_cli PUBLIC CLI11::CLI11)
 endif()
+# Study files are TOML, read with toml++ (study/study_file.cpp); the shipped
+# studies (--preset NAME) live in studies/.
+target_link_libraries(cdrheo_study PRIVATE tomlplusplus::tomlplusplus)
+target_compile_definitions(cdrheo_study PRIVATE CDRHEO_STUDY_DIR="${CMAKE_SOURCE_DIR}/studies")
 # Everything above the layers (figures, tools, benchmarks, tests) may use all of them.
 add_library(cdrheo INTERFACE)
 target_include_directories(cdrheo INTERFACE ${CMAKE_SOURCE_DIR}/src)

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     cli.add_string("--heights", heights, "pile heights to compare, <D>, comma-separated (the first is the reference)");
     cli.add_string("--table", table, "output table");
     // Longer windows than the quick sweep: the comparison is the point here.
-    cli.on_preset([&s](const std::string&) {
+    cli.on_preset([&s](app::CommonOptions&) {
       s.base.t_avg = 200.0;
       s.base.t_max = 1500.0;
       s.base.bulk_margin_D = 8.0;

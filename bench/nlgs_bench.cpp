@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     app::add_shear_options(cli, pt);
     long states = 20;
     cli.add_count("--states", states, 1, "number of sampled states");
-    cli.on_preset([&pt](const std::string&) { pt.n = 900; pt.strain = 1.0; });
+    cli.on_preset([&pt](app::CommonOptions&) { pt.n = 900; pt.strain = 1.0; });
     cli.parse();
     Packing pk = make_packing(pt.n, pt.nu, pt.material, common.seed);
     SimpleShear sim(pt.shear, pk.grains, pk.cell);

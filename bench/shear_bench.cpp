@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     pt.energy = false;  // what a production run pays for
     add_shear_options(cli, pt);
     cli.add_flag("--energy", pt.energy, "keep the energy ledger (closure column; costs two passes per step)");
-    cli.on_preset([&pt](const std::string&) {
+    cli.on_preset([&pt](app::CommonOptions&) {
       pt.n = 2500;
       pt.strain = 2.0;
       pt.avg_from = 1.0;

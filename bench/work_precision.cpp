@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     std::string name = "shear", dstrain_list = "1e-4,1e-3,1e-2", tol_list = "1e-2,1e-4,1e-7";
     double warmup = 1.5, ref_strain = 0, short_strain = 0.05, row = 0.01, target = 5e-3;
     add_shear_options(cli, pt);
-    cli.on_preset([&pt](const std::string&) {
+    cli.on_preset([&pt](app::CommonOptions&) {
       pt.n = 2500;
       pt.strain = 3.0;
       pt.avg_from = 0.5;

@@ -2,8 +2,9 @@
 # Compares two output trees (the out/ folders of two checkouts, say) file by
 # file, provenance aside, and exits 0 only if they hold the same results:
 #   *.h5    the h5dump text, without the attributes that name the build
-#           (code_version, simulation_version, compiler, flags and any in
-#           $STRIP_ATTRS) and with the simulation version cut from cache_key;
+#           (code_version, simulation_version, compiler, flags, the study's
+#           file, text and hash and the overrides, and any in $STRIP_ATTRS)
+#           and with the simulation version cut from cache_key;
 #   tables  (*.dat, *.golden, *.txt, *.tsv) byte for byte, without the
 #           provenance lines of their headers ("# code_version: ...", ...);
 #   *.png   byte for byte;
@@ -17,7 +18,7 @@ a=${1:?usage: compare_outputs.sh TREE_A TREE_B}
 b=${2:?usage: compare_outputs.sh TREE_A TREE_B}
 for d in "$a" "$b"; do [ -d "$d" ] || { echo "compare_outputs: '$d' is not a folder" >&2; exit 2; }; done
 command -v h5dump > /dev/null || { echo "compare_outputs: h5dump not found (Debian package hdf5-tools)" >&2; exit 2; }
-strip="code_version simulation_version compiler flags ${STRIP_ATTRS:-}"
+strip="code_version simulation_version compiler flags study_file study_text study_hash overrides ${STRIP_ATTRS:-}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 

@@ -9,7 +9,7 @@ check=
 if [ "${1:-}" = "--check" ]; then check=1; shift; fi
 pkgs=(cmake g++ make pkg-config git
       libeigen3-dev libgsl-dev libhdf5-dev hdf5-tools
-      libgtest-dev libcli11-dev gnuplot-nox universal-ctags "$@")
+      libgtest-dev libcli11-dev libtomlplusplus-dev gnuplot-nox universal-ctags "$@")
 # Installed without their recommends: headless Chromium checks the report page
 # and prints it to PDF; its recommends (systemd, avahi, ...) are not needed.
 lean_pkgs=(chromium)

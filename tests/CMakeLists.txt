@@ -59,6 +59,33 @@ if(CDRHEO_BASH AND TARGET fig05_soverpandeoversqrtTvsshear)
 endif()
 # ---- end of command-line tests -----------------------------------------------
 
+# ---- Bad study files (label cli): one CTest per class of bad input --------
+# Each names the file, the line and the key in one line, exits 1 before any
+# run and leaves the cache untouched (tests/studies/check_bad_study.sh).
+if(CDRHEO_BASH AND TARGET fig06_scaledlevspacking)
+  set(bad ${CMAKE_CURRENT_SOURCE_DIR}/studies/bad)
+  set(CDRHEO_BAD_STUDIES
+      "unknown_key|unknown_key.toml|unknown_key[.]toml:3: unknown key 'density_sweep[.]Nn' [(]did you mean 'density_sweep[.]N'[?][)]"
+      "wrong_type|wrong_type.toml|wrong_type[.]toml:3: shear[.]max_sweeps must be a whole number"
+      "out_of_range|out_of_range.toml|out_of_range[.]toml:3: incline[.]relax must be [(]0, 2[)], got 2[.]5"
+      "empty_list|empty_list.toml|empty_list[.]toml:4: friction[.]densities is empty"
+      "duplicate_point|duplicate_point.toml|duplicate_point[.]toml:6: friction[.]densities holds 0[.]6 twice [(]also at line 4[)]"
+      "duplicate_friction|duplicate_friction.toml|duplicate_friction[.]toml:6: friction mu = 0 is given twice [(]also at line 2[)]"
+      "missing_key|missing_key.toml|missing_key[.]toml: missing key"
+      "syntax|syntax.toml|syntax[.]toml:2: "
+      "missing_file|no_such_study.toml|cannot read the study file '.*no_such_study[.]toml': no such file")
+  foreach(case IN LISTS CDRHEO_BAD_STUDIES)
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 file)
+    list(GET parts 2 expect)
+    add_test(NAME study_${name}
+             COMMAND ${CDRHEO_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/studies/check_bad_study.sh
+                     $<TARGET_FILE:fig06_scaledlevspacking> ${bad}/${file} "${expect}")
+    set_tests_properties(study_${name} PROPERTIES LABELS cli TIMEOUT 120)
+  endforeach()
+endif()
+
 # Fast subset of the stability stress table (`make stress` runs the full one).
 if(TARGET shear_bench)
   add_test(NAME stress_fast COMMAND bash ${CMAKE_SOURCE_DIR}/bench/stress.sh ${CMAKE_BINARY_DIR} --fast)

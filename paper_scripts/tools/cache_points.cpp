@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
     cli.parse();
     app::finish_cross_geometry_options(common, s);
     app::InclinePoint figure_point;
-    app::apply_incline_preset(common.preset, figure_point);
+    app::apply_incline_preset(app::study_of(common), figure_point);
     app::finish_incline_options(common, figure_point);
     std::vector<Job> jobs = jobs_costliest_first(s, figure_point);
     if (list) {

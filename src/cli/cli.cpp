@@ -1,5 +1,6 @@
 #include "cli/cli.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -94,7 +95,10 @@ CommonOptions& Cli::common() {
   require_not_parsed("common()");
   common_added_ = true;
   add_choice("--preset", common_.preset, {"quick", "paper"},
-             "parameter set: quick check or paper quality");
+             "the shipped study studies/<preset>.toml: quick check or paper quality");
+  add_string("--study", common_.study, "study file (TOML) declaring every point; replaces --preset");
+  entries_.back().opt->type_name("FILE");
+  entries_.back().show = [this] { return common_.study.empty() ? "studies/" + common_.preset + ".toml" : common_.study; };
   add_string("--out", common_.out, "output directory");
   entries_.back().opt->type_name("DIR");
   entries_.back().show = [this] { return common_.out.empty() ? "out/" + program_ : common_.out; };
@@ -230,7 +234,7 @@ void Cli::add_choice(const std::string& name, std::string& var, std::vector<std:
             });
 }
 
-void Cli::on_preset(std::function<void(const std::string&)> apply) {
+void Cli::on_preset(std::function<void(CommonOptions&)> apply) {
   require_not_parsed("on_preset()");
   preset_hooks_.push_back(std::move(apply));
 }
@@ -239,14 +243,17 @@ void Cli::parse() {
   require_not_parsed("parse()");
   parsed_ = true;
   // Step numbers as in the header comment.
-  if (common_added_) {  // 1. read --preset alone; everything else is someone else's
+  if (common_added_) {  // 1. read --preset and --study alone; everything else is someone else's
     CLI::App pre;
     pre.set_help_flag();
     pre.allow_extras();
-    pre.add_option("--preset", common_.preset)->check(choice_validator({"quick", "paper"}));
+    auto* p = pre.add_option("--preset", common_.preset)->check(choice_validator({"quick", "paper"}));
+    auto* s = pre.add_option("--study", common_.study);
     pre.parse(argc_, argv_);
+    if (p->count() > 0 && s->count() > 0)
+      throw CLI::ValidationError("--study", "--preset and --study both name a study: give one");
   }
-  for (const auto& hook : preset_hooks_) hook(common_.preset);  // 2.
+  for (const auto& hook : preset_hooks_) hook(common_);  // 2.
   for (auto& e : entries_)                                      // 3.
     e.opt->description(describe(e.help, e.show(), e.units));
   app_.parse(argc_, argv_);  // 4.
@@ -261,6 +268,20 @@ void Cli::parse() {
                                                   std::to_string(kMaxThreadsPerCore) +
                                                   " per core only slow the solver down (0 = all cores)");
   }
+}
+
+std::string Cli::overrides() const {
+  static const char* const kNoEffect[] = {"--preset", "--study", "--out", "--cache", "--threads", "--quiet", "--no-plot",
+                                          "--help"};
+  std::string out;
+  for (const auto& e : entries_) {
+    if (e.opt->count() == 0) continue;
+    const std::string name = "--" + e.opt->get_lnames().front();
+    if (std::find(std::begin(kNoEffect), std::end(kNoEffect), name) != std::end(kNoEffect)) continue;
+    out += (out.empty() ? "" : " ") + name;
+    for (const auto& r : e.opt->results()) out += " " + r;
+  }
+  return out;
 }
 
 std::filesystem::path Cli::output_dir() {

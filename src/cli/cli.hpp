@@ -14,7 +14,8 @@
 namespace cdrheo::app {
 
 struct CommonOptions {
-  std::string preset = "quick";  // "quick" or "paper"
+  std::string preset = "quick";  // "quick" or "paper": studies/<preset>.toml
+  std::string study;             // a study file; empty: the preset's
   std::string out;               // empty = out/<program>
   std::uint64_t seed = 1;
   int threads = 0;               // 0 = all cores, see resolve_threads
@@ -24,9 +25,11 @@ struct CommonOptions {
 
 // Order inside parse(), so that an explicit option always wins over a preset
 // wherever it stands on the command line:
-//   1. a throw-away pass reads only --preset (all other arguments ignored);
-//   2. every on_preset() callback runs with that preset and writes its
-//      defaults into the bound variables;
+//   1. a throw-away pass reads only --preset and --study (all other
+//      arguments ignored);
+//   2. every on_preset() callback runs with them (study/study.hpp reads the
+//      study they name) and writes its defaults into the bound variables
+//      (and the common options', e.g. the seed);
 //   3. help texts are refreshed so --help shows the preset's defaults;
 //   4. the real pass assigns only the options given on the command line,
 //      rejects unknown options and handles --help;
@@ -40,7 +43,7 @@ class Cli {
   Cli(const Cli&) = delete;  // option callbacks hold references into *this
   Cli& operator=(const Cli&) = delete;
 
-  // Registers --preset --out --seed --threads --quiet --no-plot on first call.
+  // Registers --preset --study --out --seed --threads --quiet --no-plot on first call.
   CommonOptions& common();
 
   // Real options: finite numbers only ("nan", "inf", "abc", "1x" rejected).
@@ -67,8 +70,14 @@ class Cli {
   // driver would not honour, e.g. --gamma-dot where the driver sets the rates).
   void remove(const std::string& name);
 
-  // apply(preset) sets preset-dependent defaults; runs in parse() step 2.
-  void on_preset(std::function<void(const std::string& preset)> apply);
+  // apply(common) sets the defaults of the study --preset/--study name; runs
+  // in parse() step 2.
+  void on_preset(std::function<void(CommonOptions& common)> apply);
+
+  // After parse(): the options given on the command line that can change a
+  // result ("--N 900 --tol 0.0001"), i.e. all but --preset, --study, --out,
+  // --cache, --threads, --quiet, --no-plot and --help: what overrides the study.
+  std::string overrides() const;
 
   // Throws CLI::ParseError (incl. CallForHelp for --help); run_main handles it.
   void parse();
@@ -104,7 +113,7 @@ class Cli {
   CommonOptions common_;
   bool common_added_ = false;
   bool parsed_ = false;
-  std::vector<std::function<void(const std::string&)>> preset_hooks_;
+  std::vector<std::function<void(CommonOptions&)>> preset_hooks_;
   std::deque<Entry> entries_;
 };
 

@@ -11,6 +11,7 @@
 
 #include "base/error.hpp"
 #include "io/gnuplot.hpp"
+#include "study/study.hpp"
 
 namespace cdrheo::app {
 
@@ -55,9 +56,16 @@ std::string friction_tag(double mu) {
 
 FigureOutput::FigureOutput(Cli& cli, std::string name, std::string inputs, std::string figure_dir)
     : name_(std::move(name)), figure_dir_(std::move(figure_dir)), dir_(cli.output_dir()), no_plot_(cli.common().no_plot) {
+  const Study& study = study_of(cli.common());
   prov_.program = name_;
-  prov_.preset = cli.common().preset;
+  prov_.preset = study.name;
   prov_.seed = cli.common().seed;
+  prov_.study_file = study.file;
+  prov_.study_text = study.text;
+  char hash[24];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(study.hash));
+  prov_.study_hash = hash;
+  prov_.overrides = cli.overrides();
   golden_.name = name_;
   golden_.header = io::golden_header("preset=" + prov_.preset + " seed=" + std::to_string(prov_.seed) + " " + inputs,
                                      name_ + " (candidate)");

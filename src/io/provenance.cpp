@@ -15,6 +15,12 @@ void write_provenance(H5Writer& h5, const Provenance& p) {
   h5.attr("/", "flags", std::string(build::flags));
   h5.attr("/", "preset", p.preset);
   h5.attr("/", "seed", static_cast<std::int64_t>(p.seed));
+  if (!p.study_file.empty()) {
+    h5.attr("/", "study_file", p.study_file);
+    h5.attr("/", "study_text", p.study_text);
+    h5.attr("/", "study_hash", p.study_hash);
+    h5.attr("/", "overrides", p.overrides);
+  }
   h5.attr("/", "generator", std::string("cdrheo: Contact Dynamics reproduction of Lois, Lemaitre, Carlson, PRE 72, 051303 (2005)"));
 }
 

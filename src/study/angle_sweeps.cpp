@@ -29,7 +29,7 @@ void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_opt
                  "mean diameters");
   cli.add_positive("--incline-tol", b.incline.tol, "incline NLGS relative tolerance", "dimensionless");
   cli.add_count("--incline-max-sweeps", b.incline.max_sweeps, 1, "incline NLGS sweep cap per step");
-  cli.on_preset([&s](const std::string& preset) { apply_incline_sweep_preset(preset, s); });
+  on_study(cli, [&s](const Study& st) { apply_incline_sweep_preset(st, s); });
 }
 
 void finish_incline_sweep_options(const CommonOptions& common, InclineSweepSettings& s) {

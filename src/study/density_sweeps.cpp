@@ -17,7 +17,7 @@ void add_sweep_options(Cli& cli, SweepSettings& s) {
   cli.add_count("--max-sweeps", s.base.shear.max_sweeps, 1, "NLGS sweep cap per step");
   cli.add_range("--relax", s.base.shear.relax, 0.0, 2.0, "NLGS over-relaxation factor", "dimensionless", true, true);
   add_cache_option(cli, s.cache_dir);
-  cli.on_preset([&s](const std::string& preset) { apply_sweep_preset(preset, s); });
+  on_study(cli, [&s](const Study& st) { apply_sweep_preset(st, s); });
 }
 
 std::vector<ShearPoint> density_sweep(const SweepSettings& s, bool frictional) {

@@ -42,7 +42,7 @@ void add_incline_options(Cli& cli, InclinePoint& pt) {
   cli.add_positive("--ke-rest", pt.pile.ke_rest, "at rest: kinetic energy per grain below this", "<m> g <D>");
   cli.add_positive("--ke-flow", pt.ke_flow, "flowing: a plateau counts only above this kinetic energy per grain",
                    "<m> g <D>");
-  cli.on_preset([&pt](const std::string& preset) { apply_incline_preset(preset, pt); });
+  on_study(cli, [&pt](const Study& s) { apply_incline_preset(s, pt); });
 }
 
 void finish_incline_options(const CommonOptions& common, InclinePoint& pt) {

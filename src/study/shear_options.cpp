@@ -19,7 +19,7 @@ void add_shear_options(Cli& cli, ShearPoint& pt) {
   cli.add_positive("--strain", pt.strain, "total shear strain", "strain");
   cli.add_nonneg("--avg-from", pt.avg_from, "start of the steady-state window", "strain");
   cli.add_count("--sample-every", pt.sample_every, 1, "steps per time-series row");
-  cli.on_preset([&pt](const std::string& preset) { apply_shear_preset(preset, pt); });
+  on_study(cli, [&pt](const Study& s) { apply_shear_preset(s, pt); });
 }
 
 void add_run_control_options(Cli& cli, RunControl& ctl) {

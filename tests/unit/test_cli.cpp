@@ -64,9 +64,9 @@ Result run(Args args, Params& p) {
     cli.add_flag("--flag", p.flag, "a switch");
     cli.add_string("--name", p.name, "a name");
     cli.add_choice("--mode", p.mode, {"a", "b"}, "a mode");
-    cli.on_preset([&](const std::string& preset) {
-      p.strain = preset == "paper" ? 10 : 1;
-      p.N = preset == "paper" ? 10000 : 100;
+    cli.on_preset([&](CommonOptions& c) {
+      p.strain = c.preset == "paper" ? 10 : 1;
+      p.N = c.preset == "paper" ? 10000 : 100;
     });
     cli.parse();
     p.common = o;

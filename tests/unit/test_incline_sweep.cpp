@@ -30,7 +30,7 @@ fs::path fresh_dir(const std::string& name) { return cdrheo::test_files::fresh_t
 // points that still go through deposition, tilt and the verdict.
 app::InclineSweepSettings small_sweep(const fs::path& cache, unsigned threads) {
   app::InclineSweepSettings s;
-  app::apply_incline_sweep_preset("quick", s);
+  app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s);
   s.base.pile.Lx_D = 6;
   s.base.pile.H_D = 6;
   s.base.bulk_margin_D = 1;
@@ -116,12 +116,12 @@ TEST(InclineSweep, BadAngleListsAreErrors) {
   app::CommonOptions common;
   for (const char* bad : {"abc", "12,", "12;14", "0", "90", "nan", "-5", "12x"}) {
     app::InclineSweepSettings s;
-    app::apply_incline_sweep_preset("quick", s);
+    app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s);
     s.thetas_mu0_text = bad;
     EXPECT_THROW(app::finish_incline_sweep_options(common, s), cdrheo::Error) << bad;
   }
   app::InclineSweepSettings s;
-  app::apply_incline_sweep_preset("quick", s);
+  app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s);
   s.thetas_mu0_text = "8, 12,16";
   app::finish_incline_sweep_options(common, s);
   EXPECT_EQ(s.theta_frictionless, (std::vector<double>{8, 12, 16}));

@@ -1,0 +1,74 @@
+#pragma once
+// A study: everything a figure run depends on, read from a TOML file
+// (studies/quick.toml, studies/paper.toml, a user's own): the material, the
+// numerics, the sizes and windows of the single runs, the density sweeps
+// and the incline runs, and per friction coefficient the densities and
+// angles to run. The drivers take their points from it (study/presets.hpp
+// applies it); a driver's own options override it and the override is
+// recorded with the study's text in the output's provenance.
+//
+// Reading it (study/study_file.cpp) is strict: an unknown key (with the
+// nearest known one suggested), a wrong type, a value out of range, an
+// empty list, a duplicate point, a missing key or file is one line naming
+// the file, the line and the key, before any run.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cli/cli.hpp"
+#include "core/material.hpp"
+#include "run/incline_point.hpp"
+#include "scene/simple_shear.hpp"
+
+namespace cdrheo::app {
+
+struct StudyFriction {
+  double mu = 0;
+  std::vector<double> densities;  // shear density sweep, packing fractions
+  std::vector<double> angles;     // incline angle sweep, degrees
+  int line = 0;                   // of its [[friction]] header, for messages
+};
+
+struct Study {
+  std::string name;   // "quick", "paper", or the user's
+  std::string file;   // as given
+  std::string text;   // every file read, in order (a study may extend another)
+  std::uint64_t hash = 0;  // of text
+  std::uint64_t seed = 1;
+  Material material;
+  ShearParams shear;  // numerics of every simple-shear run (dstrain, tol, relax, sweep cap, skin)
+  struct SingleShear {  // figures 4, 5, 11
+    std::size_t n = 0;
+    double nu = 0, mu = 0, strain = 0, avg_from = 0;  // the figure sets its series' sampling
+  } single;
+  struct DensitySweep {  // figures 1, 3, 6, 7, 12, 13 and the shear side of 9, 10, 14
+    std::size_t n = 0;
+    double strain = 0, avg_from = 0;
+    int sample_every = 0, snapshots = 0;
+  } density;
+  InclinePoint incline;  // pile, numerics, protocol; theta and mu: the point of figures 2, 8
+  struct AngleSweep {    // figures 9, 10, 14: the incline's protocol with these windows
+    double t_avg = 0, t_max = 0;
+  } angle;
+  std::vector<StudyFriction> frictions;  // in the file's order
+
+  // The friction coefficient 0 entry, and the frictional one the figures
+  // draw beside it; nullptr if the study has none.
+  const StudyFriction* frictionless() const;
+  const StudyFriction* frictional() const;
+};
+
+// The shipped studies' folder (studies/ of the source tree).
+std::string studies_dir();
+
+// The study the common options name: --study FILE, else
+// studies/<preset>.toml. Read once per process and file; throws
+// cdrheo::Error with the one-line reason for a bad file.
+const Study& study_of(const CommonOptions& common);
+const Study& load_study(const std::string& file);
+
+// Registers apply(study) to run at parse() step 2, with the study the
+// command line names (cli/cli.hpp: the explicit options then win).
+void on_study(Cli& cli, std::function<void(const Study&)> apply);
+
+}  // namespace cdrheo::app

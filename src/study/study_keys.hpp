@@ -1,0 +1,85 @@
+#pragma once
+// The keys of a study file, once: section, name, what it sets and what it
+// may hold. The reader (study/study_file.cpp) walks this list to read,
+// check and report; a key not in it is an error.
+#include <cstddef>
+#include <string>
+
+#include "study/study.hpp"
+
+namespace cdrheo::app {
+
+// What a key may hold: a real in [lo, hi] (ends open or closed), a whole
+// number >= lo, or a string.
+struct KeyRange {
+  double lo = 0, hi = 0;
+  bool lo_open = false, hi_open = false;
+};
+
+// bind.real(section, name, field, range, help), bind.count(...),
+// bind.text(...) for every key; section "" is the top level.
+template <class Bind>
+void study_keys(Bind& b, Study& s) {
+  const double inf = 1e300;
+  const KeyRange positive{0, inf, true, false}, nonneg{0, inf, false, false}, unit_open{0, 1, true, true};
+  const KeyRange relax{0, 2, true, true}, packing{0, 0.9, true, true}, angle{0, 90, true, true};
+  b.text("", "name", s.name, "the study's name (provenance, golden headers)");
+  b.count("", "seed", s.seed, 0, "random seed of every point (packings, piles)");
+
+  b.real("material", "mean_radius", s.material.mean_radius, positive, "mean grain radius <R> (length unit)");
+  b.real("material", "relative_width", s.material.relative_width, KeyRange{0, 2, false, true},
+         "full width of the flat radius distribution / <R>");
+
+  InclinePoint& q = s.incline;
+  b.real("shear", "dstrain", s.shear.dstrain, positive, "time step as a strain increment dt * gamma_dot");
+  b.real("shear", "tol", s.shear.tol, positive, "NLGS relative tolerance");
+  b.real("shear", "relax", s.shear.relax, relax, "NLGS over-relaxation");
+  b.count("shear", "max_sweeps", s.shear.max_sweeps, 1, "NLGS sweep cap per step");
+  b.real("shear", "skin", s.shear.skin, positive, "Verlet skin (length)");
+
+  b.count("single_shear", "N", s.single.n, 2, "grains of the single runs (figures 4, 5, 11)");
+  b.real("single_shear", "nu", s.single.nu, packing, "packing fraction of the single runs");
+  b.real("single_shear", "mu", s.single.mu, nonneg, "friction coefficient of the single runs");
+  b.real("single_shear", "strain", s.single.strain, positive, "total strain");
+  b.real("single_shear", "avg_from", s.single.avg_from, nonneg, "start of the steady window (strain)");
+
+  b.count("density_sweep", "N", s.density.n, 2, "grains per point of the density sweeps");
+  b.real("density_sweep", "strain", s.density.strain, positive, "total strain per point");
+  b.real("density_sweep", "avg_from", s.density.avg_from, nonneg, "start of the steady window (strain)");
+  b.count("density_sweep", "sample_every", s.density.sample_every, 1, "steps per series row");
+  b.count("density_sweep", "snapshots", s.density.snapshots, 0, "configurations kept per point");
+
+  b.real("incline", "theta", q.incline.theta_deg, angle, "angle of the point of figures 2 and 8 (degrees)");
+  b.real("incline", "mu", q.incline.mu, nonneg, "friction coefficient of the point of figures 2 and 8");
+  b.real("incline", "g", q.incline.g, positive, "gravity |g| (length / time^2)");
+  b.real("incline", "H", q.pile.H_D, positive, "pile height (mean diameters)");
+  b.real("incline", "Lx", q.pile.Lx_D, positive, "strip width (mean diameters)");
+  b.real("incline", "fill", q.pile.nu_fill, packing, "packing fraction that turns H into a grain count");
+  b.real("incline", "insert_fraction", q.pile.insert_fraction, KeyRange{0, 0.5, true, true},
+         "packing fraction of the random insertion column");
+  b.real("incline", "ke_rest", q.pile.ke_rest, positive, "at rest: KE per grain below this (<m> g <D>)");
+  b.real("incline", "max_settle_time", q.pile.max_settle_time, nonneg, "deposition time limit (0: automatic)");
+  b.real("incline", "settle_dt", q.settle_dt, positive, "time step of the deposition");
+  b.real("incline", "settle_tol", q.pile.settle_tol, positive, "NLGS tolerance of the deposition");
+  b.real("incline", "dt", q.incline.dt, positive, "time step of the flow (sqrt(length/g))");
+  b.real("incline", "tol", q.incline.tol, positive, "NLGS relative tolerance");
+  b.real("incline", "relax", q.incline.relax, relax, "NLGS over-relaxation");
+  b.count("incline", "max_sweeps", q.incline.max_sweeps, 1, "NLGS sweep cap per step");
+  b.real("incline", "skin", q.incline.skin, positive, "Verlet skin (length)");
+  b.real("incline", "t_max", q.t_max, positive, "give up on a steady flow this long after the tilt");
+  b.real("incline", "t_min", q.t_min, nonneg, "no verdict before this time after the tilt");
+  b.real("incline", "t_avg", q.t_avg, positive, "averaging time once steady");
+  b.real("incline", "block_time", q.block_time, positive, "profile block length for error bars");
+  b.real("incline", "steady_tol", q.steady_tol, unit_open, "plateau: allowed relative change of Q");
+  b.real("incline", "accel_tol", q.accel_tol, unit_open, "largest share of the driving spent accelerating");
+  b.real("incline", "ke_flow", q.ke_flow, positive, "flowing: KE per grain above this (<m> g <D>)");
+  b.real("incline", "series_dt", q.series_dt, positive, "time between series rows");
+  b.count("incline", "sample_every", q.sample_every, 1, "steps between profile samples");
+  b.real("incline", "slab", q.slab_D, positive, "slab height of the profiles (mean diameters)");
+  b.real("incline", "bulk_margin", q.bulk_margin_D, nonneg, "bulk: this far from base and surface (mean diameters)");
+
+  b.real("angle_sweep", "t_max", s.angle.t_max, positive, "t_max of the angle sweeps' points");
+  b.real("angle_sweep", "t_avg", s.angle.t_avg, positive, "t_avg of the angle sweeps' points");
+}
+
+}  // namespace cdrheo::app
