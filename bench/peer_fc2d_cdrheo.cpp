@@ -134,113 +134,165 @@ Diff rel_diff(const Components& a, const Components& b, const Components& s) {
   return {m > 0 ? d / m : d, s2 > 0 ? std::sqrt(d2 / s2) : std::sqrt(d2)};
 }
 
+struct Options {
+  std::string problem, solution, label = "problem";
+  double mu = 0.0, target = NAN, relax = 1.0;
+  double sic_seconds = 0, sic_cpu = 0;
+  long sic_sweeps = 0, repeats = 5, cap = 10000000;
+  bool header = false;
+};
+
+void add_options(app::Cli& cli, Options& o) {
+  cli.add_string("--problem", o.problem, "fc2d_disks v1 problem file");
+  cli.add_nonneg("--mu", o.mu, "Coulomb friction coefficient (not stored in the file)");
+  cli.add_positive("--target-error", o.target, "Siconos full error to reach");
+  cli.add_range("--relax", o.relax, 0.0, 2.0, "NLGS over-relaxation (1 = plain Gauss-Seidel, as Siconos)", "", true,
+                true);
+  cli.add_count("--repeats", o.repeats, 1, "timed repetitions (best is reported)");
+  cli.add_count("--max-sweeps", o.cap, 1, "give up calibrating after this many sweeps");
+  cli.add_string("--siconos-solution", o.solution, "Siconos solution file (k rn rt un ut) to compare velocities");
+  cli.add_count("--siconos-sweeps", o.sic_sweeps, 0, "Siconos NSGS iterations (for the ratio columns)");
+  cli.add_nonneg("--siconos-seconds", o.sic_seconds, "Siconos NSGS wall seconds", "s");
+  cli.add_nonneg("--siconos-cpu", o.sic_cpu, "Siconos NSGS CPU seconds", "s");
+  cli.add_string("--label", o.label, "first column of the row");
+  cli.add_flag("--header", o.header, "print the column header first");
+}
+
+void print_header() {
+  std::printf("# label nc mu relax target_err | cdrheo: sweeps wall_s cpu_s ns_per_update err | own rule: tol sweeps "
+              "wall_s err | siconos: sweeps wall_s cpu_s ns_per_update(cpu) err_recomputed | cpu_ratio wall_ratio "
+              "du_max du_rms dv_max dv_rms\n");
+}
+
+// 1. Calibration: the first sweep count S of a cold start at which Siconos'
+// error is at most the target; `err` is that error.
+long calibrate(Fc2dSystem& s, const io::Fc2dProblem& p, const Options& o, double& err) {
+  long sweeps = 0;
+  reset_fc2d_system(s, p);
+  const SolverParams one = sweep_params(o.mu, o.relax, 0.0, 1);
+  err = error_of(s, p, o.mu);
+  while (err > o.target) {
+    if (++sweeps > o.cap) throw Error("NLGS did not reach error " + std::to_string(o.target) + " in " +
+                                      std::to_string(o.cap) + " sweeps");
+    nlgs_solve(s.contacts, s.grains, one);
+    err = error_of(s, p, o.mu);
+  }
+  return sweeps;
+}
+
+// The adapter's u = H v must be the problem's u = W r + q.
+void check_adapter(const Fc2dSystem& s, const io::Fc2dProblem& p) {
+  std::vector<double> un, ut, wun, wut;
+  contact_velocities(s, un, ut);
+  io::fc2d_apply_w(p, s.contacts.pn, s.contacts.pt, wun, wut);
+  const double d = rel_diff({&un, &ut}, {&wun, &wut}, {&wun, &wut}).max;
+  if (d > 1e-10) throw Error("u = H v differs from u = W r + q by " + std::to_string(d) + " (relative)");
+}
+
+// 2. The timed run of exactly S sweeps and the velocities it ends with.
+struct Timed {
+  Timing t;
+  std::vector<double> vx, vy, rw, un, ut;  // body velocities (rw = R w) and contact velocities
+};
+
+Timed time_sweeps(Fc2dSystem& s, const io::Fc2dProblem& p, const Options& o, long sweeps, double err) {
+  Timed r;
+  r.t = best_of(o.repeats, [&] { run_sweeps(s, p, o.mu, o.relax, sweeps); });
+  const double err_timed = error_of(s, p, o.mu);
+  if (err_timed != err) throw Error("timed run ended at a different error than the calibration");
+  r.vx = s.grains.vx;
+  r.vy = s.grains.vy;
+  r.rw.resize(s.grains.size());
+  for (std::size_t a = 0; a < r.rw.size(); ++a) r.rw[a] = s.grains.r[a] * s.grains.w[a];
+  contact_velocities(s, r.un, r.ut);
+  return r;
+}
+
+// 3. Own stopping rule: the first tolerance of the ladder whose run ends at
+// or below the target, timed (the last one tried if none does).
+struct OwnRule {
+  double tol = 0, err = 0;
+  int sweeps = 0;
+  Timing t;
+};
+
+OwnRule own_rule(Fc2dSystem& s, const io::Fc2dProblem& p, const Options& o) {
+  OwnRule own;
+  for (int k = 2; k <= 40; ++k) {
+    own.tol = std::pow(10.0, -0.5 * k);
+    reset_fc2d_system(s, p);
+    const SolverParams sp = sweep_params(o.mu, o.relax, own.tol, static_cast<int>(o.cap));
+    const SolveResult r = nlgs_solve(s.contacts, s.grains, sp);
+    own.err = error_of(s, p, o.mu);
+    own.sweeps = r.sweeps;
+    if (own.err <= o.target) {
+      own.t = best_of(o.repeats, [&] {
+        reset_fc2d_system(s, p);
+        nlgs_solve(s.contacts, s.grains, sp);
+      });
+      break;
+    }
+  }
+  return own;
+}
+
+// 4. Against Siconos' solution: its recomputed error and the differences of
+// the contact velocities (scale q) and the body velocities (scale v_free).
+struct VsSiconos {
+  Diff du{NAN, NAN}, dv{NAN, NAN};
+  double err = NAN;
+};
+
+VsSiconos against_siconos(const io::Fc2dProblem& p, const Options& o, const Timed& timed) {
+  VsSiconos r;
+  if (o.solution.empty()) return r;
+  const Solution sol = read_solution(o.solution, p.contacts.size());
+  r.err = natural_map_error({sol.rn, sol.rt}, {sol.un, sol.ut}, {p.qn, p.qt}, o.mu);
+  r.du = rel_diff({&timed.un, &timed.ut}, {&sol.un, &sol.ut}, {&p.qn, &p.qt});
+  Fc2dSystem ss = make_fc2d_system(p, true);  // friction path: applies r_t (zero when mu = 0)
+  ss.contacts.pn = sol.rn;
+  ss.contacts.pt = sol.rt;
+  apply_impulses(ss.contacts, ss.grains, true);
+  std::vector<double> srw(ss.grains.size()), fvx(ss.grains.size()), fvy(fvx), frw(fvx);
+  for (std::size_t a = 0; a < srw.size(); ++a) srw[a] = ss.grains.r[a] * ss.grains.w[a];
+  for (std::size_t a = 0; a < p.bodies.size(); ++a) {
+    fvx[a] = p.bodies[a].vx;
+    fvy[a] = p.bodies[a].vy;
+    frw[a] = p.bodies[a].r * p.bodies[a].w;
+  }
+  r.dv = rel_diff({&timed.vx, &timed.vy, &timed.rw}, {&ss.grains.vx, &ss.grains.vy, &srw}, {&fvx, &fvy, &frw});
+  return r;
+}
+
+void print_row(const Options& o, std::size_t nc, long sweeps, double err, const Timing& t, const OwnRule& own,
+               const VsSiconos& sic) {
+  const double ns = 1e9 * t.cpu / (static_cast<double>(sweeps) * nc);
+  const double sic_ns = o.sic_sweeps > 0 ? 1e9 * o.sic_cpu / (static_cast<double>(o.sic_sweeps) * nc) : NAN;
+  std::printf("%s %zu %g %g %.3e | %ld %.4g %.4g %.2f %.3e | %.3g %d %.4g %.3e | %ld %.4g %.4g %.1f %.3e | %.1f %.1f "
+              "%.2e %.2e %.2e %.2e\n",
+              o.label.c_str(), nc, o.mu, o.relax, o.target, sweeps, t.wall, t.cpu, ns, err, own.tol, own.sweeps,
+              own.t.wall, own.err, o.sic_sweeps, o.sic_seconds, o.sic_cpu, sic_ns, sic.err,
+              o.sic_cpu > 0 ? o.sic_cpu / t.cpu : NAN, o.sic_seconds > 0 ? o.sic_seconds / t.wall : NAN, sic.du.max,
+              sic.du.rms, sic.dv.max, sic.dv.rms);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   return app::run_main("peer_fc2d_cdrheo", argc, argv, [](app::Cli& cli) {
-    std::string problem, solution, label = "problem";
-    double mu = 0.0, target = NAN, relax = 1.0;
-    double sic_seconds = 0, sic_cpu = 0;
-    long sic_sweeps = 0, repeats = 5, cap = 10000000;
-    bool header = false;
-    cli.add_string("--problem", problem, "fc2d_disks v1 problem file");
-    cli.add_nonneg("--mu", mu, "Coulomb friction coefficient (not stored in the file)");
-    cli.add_positive("--target-error", target, "Siconos full error to reach");
-    cli.add_range("--relax", relax, 0.0, 2.0, "NLGS over-relaxation (1 = plain Gauss-Seidel, as Siconos)", "", true,
-                  true);
-    cli.add_count("--repeats", repeats, 1, "timed repetitions (best is reported)");
-    cli.add_count("--max-sweeps", cap, 1, "give up calibrating after this many sweeps");
-    cli.add_string("--siconos-solution", solution, "Siconos solution file (k rn rt un ut) to compare velocities");
-    cli.add_count("--siconos-sweeps", sic_sweeps, 0, "Siconos NSGS iterations (for the ratio columns)");
-    cli.add_nonneg("--siconos-seconds", sic_seconds, "Siconos NSGS wall seconds", "s");
-    cli.add_nonneg("--siconos-cpu", sic_cpu, "Siconos NSGS CPU seconds", "s");
-    cli.add_string("--label", label, "first column of the row");
-    cli.add_flag("--header", header, "print the column header first");
+    Options o;
+    add_options(cli, o);
     cli.parse();
-    if (problem.empty()) throw Error("--problem is required");
-    if (header)
-      std::printf("# label nc mu relax target_err | cdrheo: sweeps wall_s cpu_s ns_per_update err | own rule: tol sweeps "
-                  "wall_s err | siconos: sweeps wall_s cpu_s ns_per_update(cpu) err_recomputed | cpu_ratio wall_ratio "
-                  "du_max du_rms dv_max dv_rms\n");
-    const io::Fc2dProblem p = io::read_fc2d_problem(problem);
-    const std::size_t nc = p.contacts.size();
-    Fc2dSystem s = make_fc2d_system(p, mu > 0);
-
-    // 1. calibration
-    long sweeps = 0;
-    reset_fc2d_system(s, p);
-    const SolverParams one = sweep_params(mu, relax, 0.0, 1);
-    double err = error_of(s, p, mu);
-    while (err > target) {
-      if (++sweeps > cap) throw Error("NLGS did not reach error " + std::to_string(target) + " in " +
-                                      std::to_string(cap) + " sweeps");
-      nlgs_solve(s.contacts, s.grains, one);
-      err = error_of(s, p, mu);
-    }
-    // The adapter's u = H v must be the problem's u = W r + q.
-    {
-      std::vector<double> un, ut, wun, wut;
-      contact_velocities(s, un, ut);
-      io::fc2d_apply_w(p, s.contacts.pn, s.contacts.pt, wun, wut);
-      const double d = rel_diff({&un, &ut}, {&wun, &wut}, {&wun, &wut}).max;
-      if (d > 1e-10) throw Error("u = H v differs from u = W r + q by " + std::to_string(d) + " (relative)");
-    }
-
-    // 2. timing of exactly that many sweeps
-    const Timing t = best_of(repeats, [&] { run_sweeps(s, p, mu, relax, sweeps); });
-    const double err_timed = error_of(s, p, mu);
-    if (err_timed != err) throw Error("timed run ended at a different error than the calibration");
-    std::vector<double> vx = s.grains.vx, vy = s.grains.vy, rw(s.grains.size());
-    for (std::size_t a = 0; a < rw.size(); ++a) rw[a] = s.grains.r[a] * s.grains.w[a];
-    std::vector<double> un, ut;
-    contact_velocities(s, un, ut);
-
-    // 3. own stopping rule
-    double own_tol = 0, own_err = 0;
-    int own_sweeps = 0;
-    Timing own;
-    for (int k = 2; k <= 40; ++k) {
-      own_tol = std::pow(10.0, -0.5 * k);
-      reset_fc2d_system(s, p);
-      const SolveResult r = nlgs_solve(s.contacts, s.grains, sweep_params(mu, relax, own_tol, static_cast<int>(cap)));
-      own_err = error_of(s, p, mu);
-      own_sweeps = r.sweeps;
-      if (own_err <= target) {
-        own = best_of(repeats, [&] {
-          reset_fc2d_system(s, p);
-          nlgs_solve(s.contacts, s.grains, sweep_params(mu, relax, own_tol, static_cast<int>(cap)));
-        });
-        break;
-      }
-    }
-
-    // 4. against Siconos' solution
-    Diff du{NAN, NAN}, dv{NAN, NAN};
-    double sic_err = NAN;
-    if (!solution.empty()) {
-      const Solution sol = read_solution(solution, nc);
-      sic_err = natural_map_error({sol.rn, sol.rt}, {sol.un, sol.ut}, {p.qn, p.qt}, mu);
-      du = rel_diff({&un, &ut}, {&sol.un, &sol.ut}, {&p.qn, &p.qt});
-      Fc2dSystem ss = make_fc2d_system(p, true);  // friction path: applies r_t (zero when mu = 0)
-      ss.contacts.pn = sol.rn;
-      ss.contacts.pt = sol.rt;
-      apply_impulses(ss.contacts, ss.grains, true);
-      std::vector<double> srw(ss.grains.size()), fvx(ss.grains.size()), fvy(fvx), frw(fvx);
-      for (std::size_t a = 0; a < srw.size(); ++a) srw[a] = ss.grains.r[a] * ss.grains.w[a];
-      for (std::size_t a = 0; a < p.bodies.size(); ++a) {
-        fvx[a] = p.bodies[a].vx;
-        fvy[a] = p.bodies[a].vy;
-        frw[a] = p.bodies[a].r * p.bodies[a].w;
-      }
-      dv = rel_diff({&vx, &vy, &rw}, {&ss.grains.vx, &ss.grains.vy, &srw}, {&fvx, &fvy, &frw});
-    }
-    const double ns = 1e9 * t.cpu / (static_cast<double>(sweeps) * nc);
-    const double sic_ns = sic_sweeps > 0 ? 1e9 * sic_cpu / (static_cast<double>(sic_sweeps) * nc) : NAN;
-    std::printf("%s %zu %g %g %.3e | %ld %.4g %.4g %.2f %.3e | %.3g %d %.4g %.3e | %ld %.4g %.4g %.1f %.3e | %.1f %.1f "
-                "%.2e %.2e %.2e %.2e\n",
-                label.c_str(), nc, mu, relax, target, sweeps, t.wall, t.cpu, ns, err, own_tol, own_sweeps, own.wall,
-                own_err, sic_sweeps, sic_seconds, sic_cpu, sic_ns, sic_err, sic_cpu > 0 ? sic_cpu / t.cpu : NAN,
-                sic_seconds > 0 ? sic_seconds / t.wall : NAN, du.max, du.rms, dv.max, dv.rms);
+    if (o.problem.empty()) throw Error("--problem is required");
+    if (o.header) print_header();
+    const io::Fc2dProblem p = io::read_fc2d_problem(o.problem);
+    Fc2dSystem s = make_fc2d_system(p, o.mu > 0);
+    double err = 0;
+    const long sweeps = calibrate(s, p, o, err);
+    check_adapter(s, p);
+    const Timed timed = time_sweeps(s, p, o, sweeps, err);
+    const OwnRule own = own_rule(s, p, o);
+    print_row(o, p.contacts.size(), sweeps, err, timed.t, own, against_siconos(p, o, timed));
     return 0;
   });
 }
