@@ -74,90 +74,122 @@ std::string computed_text(double wall, double cpu) {
   return b;
 }
 
+struct Options {
+  app::CrossGeometrySettings s;
+  long index = -1;
+  bool list = false, keys = false;
+};
+
+void add_options(app::Cli& cli, Options& o) {
+  // Only the cache is written: no figure folder, no plot.
+  for (const char* name : {"--out", "--no-plot"}) cli.remove(name);
+  o.s.frictional = true;
+  app::add_cross_geometry_options(cli, o.s);
+  cli.add_count("--index", o.index, -1, "compute only this point, 0-based (see --list); -1: all");
+  cli.add_flag("--list", o.list, "print the number of points and one line per point, run nothing");
+  cli.add_flag("--keys", o.keys,
+               "print every point's cache-key inputs (the key without the simulation version), one line each, "
+               "run nothing");
+}
+
+void print_list(const std::vector<Job>& jobs) {
+  std::printf("%zu\n", jobs.size());
+  for (std::size_t k = 0; k < jobs.size(); ++k) std::printf("# %zu %s\n", k, jobs[k].name.c_str());
+}
+
+// Comparable across code versions: the inputs alone.
+void print_keys(const std::vector<Job>& jobs) {
+  for (const auto& j : jobs) std::printf("%s\n", j.key.substr(0, j.key.rfind("; simulation=")).c_str());
+}
+
+// What became of one point; each is written by the thread that ran it.
+struct Outcome {
+  bool cached = false;
+  double seconds = 0, cpu = 0;
+  std::string verdict;
+};
+
+// Runs or loads one point, silently (lines from two threads would interleave).
+Outcome compute(const Job& job, const app::CrossGeometrySettings& s) {
+  Outcome o;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_seconds();  // a sweep point runs its solver on this thread alone
+  if (job.incline) {
+    app::InclineSweepPoint r;
+    o.cached = app::run_or_load_incline_point(job.slope, s.incline.cache_dir, true, r);
+    o.verdict = std::string(" [") + app::to_string(r.status) + "]";
+  } else {
+    app::ShearPointResult r;
+    o.cached = app::run_or_load_point(job.shear, s.shear.cache_dir, true, r);
+    const std::string why = app::distrust_reason(r);
+    o.verdict = why.empty() ? "" : " [not trusted: " + why + "]";
+  }
+  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  o.cpu = thread_cpu_seconds() - c0;
+  return o;
+}
+
+// Every job in one pool; one line per finished point (unless quiet), then the summary.
+void run_jobs(const std::vector<Job>& jobs, const app::CrossGeometrySettings& s, const app::CommonOptions& common) {
+  std::vector<Outcome> outcome(jobs.size());
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t done = 0, computed = 0;
+  double cpu_total = 0;
+  const auto failed = app::parallel_points(
+      jobs.size(), s.incline.threads, [&](std::size_t k) { outcome[k] = compute(jobs[k], s); },
+      [&](std::size_t k, const std::string& failure) {
+        const Outcome& o = outcome[k];
+        ++done;
+        if (failure.empty() && !o.cached) {
+          ++computed;
+          cpu_total += o.cpu;
+        }
+        if (common.quiet) return;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "[cache_points] %zu/%zu %s%s: %s%s\n", done, jobs.size(), jobs[k].name.c_str(),
+                     o.verdict.c_str(),
+                     !failure.empty() ? ("cannot run (the figure will say so): " + failure).c_str()
+                     : o.cached       ? "from cache"
+                                      : computed_text(o.seconds, o.cpu).c_str(),
+                     app::eta_suffix(elapsed, done, jobs.size()).c_str());
+      });
+  // A point that cannot run (a density that jams) is the figures' business: they report it.
+  const auto n_failed = std::count_if(failed.begin(), failed.end(), [](const auto& f) { return !f.empty(); });
+  std::fprintf(stderr,
+               "cache_points (%s preset): %zu points, %zu computed, %zu from cache, %ld cannot run; %.0f s wall, "
+               "%.0f s CPU in the computed points\n",
+               common.preset.c_str(), jobs.size(), computed, jobs.size() - computed - n_failed,
+               static_cast<long>(n_failed),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), cpu_total);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   return app::run_main("cache_points", argc, argv, [](app::Cli& cli) {
     auto& common = cli.common();
-    // Only the cache is written: no figure folder, no plot.
-    for (const char* name : {"--out", "--no-plot"}) cli.remove(name);
-    app::CrossGeometrySettings s;
-    s.frictional = true;
-    app::add_cross_geometry_options(cli, s);
-    long index = -1;
-    bool list = false, keys = false;
-    cli.add_count("--index", index, -1, "compute only this point, 0-based (see --list); -1: all");
-    cli.add_flag("--list", list, "print the number of points and one line per point, run nothing");
-    cli.add_flag("--keys", keys,
-                 "print every point's cache-key inputs (the key without the simulation version), one line each, "
-                 "run nothing");
+    Options o;
+    add_options(cli, o);
     cli.parse();
-    app::finish_cross_geometry_options(common, s);
+    app::finish_cross_geometry_options(common, o.s);
     app::InclinePoint figure_point;
     app::apply_incline_preset(common.preset, figure_point);
     app::finish_incline_options(common, figure_point);
-    std::vector<Job> jobs = jobs_costliest_first(s, figure_point);
-    if (list) {
-      std::printf("%zu\n", jobs.size());
-      for (std::size_t k = 0; k < jobs.size(); ++k) std::printf("# %zu %s\n", k, jobs[k].name.c_str());
+    std::vector<Job> jobs = jobs_costliest_first(o.s, figure_point);
+    if (o.list) {
+      print_list(jobs);
       return 0;
     }
-    if (keys) {  // comparable across code versions: the inputs alone
-      for (const auto& j : jobs) std::printf("%s\n", j.key.substr(0, j.key.rfind("; simulation=")).c_str());
+    if (o.keys) {
+      print_keys(jobs);
       return 0;
     }
-    if (index >= 0) {
-      if (static_cast<std::size_t>(index) >= jobs.size())
+    if (o.index >= 0) {
+      if (static_cast<std::size_t>(o.index) >= jobs.size())
         throw Error("--index must be in [0, " + std::to_string(jobs.size()) + ") (see --list)");
-      jobs = {jobs[static_cast<std::size_t>(index)]};
+      jobs = {jobs[static_cast<std::size_t>(o.index)]};
     }
-    std::vector<char> cached(jobs.size(), 0);
-    std::vector<double> seconds(jobs.size(), 0.0), cpu(jobs.size(), 0.0);
-    std::vector<std::string> verdict(jobs.size());
-    const auto start = std::chrono::steady_clock::now();
-    std::size_t done = 0, computed = 0;
-    double cpu_total = 0;
-    const auto failed = app::parallel_points(
-        jobs.size(), s.incline.threads,
-        [&](std::size_t k) {
-          const auto t0 = std::chrono::steady_clock::now();
-          const double c0 = thread_cpu_seconds();  // a sweep point runs its solver on this thread alone
-          // Each point is silent (lines from two threads would interleave); one line per finished point.
-          if (jobs[k].incline) {
-            app::InclineSweepPoint r;
-            cached[k] = app::run_or_load_incline_point(jobs[k].slope, s.incline.cache_dir, true, r);
-            verdict[k] = std::string(" [") + app::to_string(r.status) + "]";
-          } else {
-            app::ShearPointResult r;
-            cached[k] = app::run_or_load_point(jobs[k].shear, s.shear.cache_dir, true, r);
-            const std::string why = app::distrust_reason(r);
-            verdict[k] = why.empty() ? "" : " [not trusted: " + why + "]";
-          }
-          seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          cpu[k] = thread_cpu_seconds() - c0;
-        },
-        [&](std::size_t k, const std::string& failure) {
-          ++done;
-          if (failure.empty() && !cached[k]) {
-            ++computed;
-            cpu_total += cpu[k];
-          }
-          if (common.quiet) return;
-          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          std::fprintf(stderr, "[cache_points] %zu/%zu %s%s: %s%s\n", done, jobs.size(), jobs[k].name.c_str(),
-                       verdict[k].c_str(),
-                       !failure.empty() ? ("cannot run (the figure will say so): " + failure).c_str()
-                       : cached[k]      ? "from cache"
-                                        : computed_text(seconds[k], cpu[k]).c_str(),
-                       app::eta_suffix(elapsed, done, jobs.size()).c_str());
-        });
-    // A point that cannot run (a density that jams) is the figures' business: they report it.
-    const auto n_failed = std::count_if(failed.begin(), failed.end(), [](const auto& f) { return !f.empty(); });
-    std::fprintf(stderr,
-                 "cache_points (%s preset): %zu points, %zu computed, %zu from cache, %ld cannot run; %.0f s wall, "
-                 "%.0f s CPU in the computed points\n",
-                 common.preset.c_str(), jobs.size(), computed, jobs.size() - computed - n_failed, static_cast<long>(n_failed),
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), cpu_total);
+    run_jobs(jobs, o.s, common);
     return 0;
   });
 }
