@@ -3,8 +3,10 @@
 # largest files and the longest functions (Universal Ctags finds their first
 # and last lines; a lambda counts towards the function it is written in).
 # --check holds the house rules and exits 1 on a breach: a figure driver
-# (figures/*/main.cpp) of at most 150 lines, a function of src/ or figures/
-# of at most 80 lines, except the functions named, with the reason, in
+# (figures/*/main.cpp) of at most 150 lines; a function of at most 80 lines
+# in src/, figures/, the tools (paper_scripts/tools/*.cpp) and the
+# benchmarks (bench/*.cpp, bench/fc2d/, bench/peers/**/*.cpp and the
+# benchmarks' headers), except the functions named, with the reason, in
 # paper_scripts/size_exceptions.txt; the README at most 250 lines.
 # Usage: paper_scripts/code_size.sh [--top N] [--check] [SOURCE_DIR]
 set -uo pipefail
@@ -19,8 +21,9 @@ done
 cd "${1:-$(dirname "$0")/..}" || exit 2
 command -v ctags > /dev/null && ctags --version 2> /dev/null | grep -q Universal ||
   { echo "code_size: needs Universal Ctags (Debian package universal-ctags)" >&2; exit 2; }
+# (A pathspec's * spans folders: 'bench/*.cpp' holds bench/fc2d/ and bench/peers/ too.)
 mapfile -t files < <(git ls-files 'src/*.cpp' 'src/*.hpp' 'figures/*.cpp' 'paper_scripts/tools/*.cpp' 'bench/*.cpp' \
-                       'bench/fc2d/*.cpp' 'bench/fc2d/*.hpp' 2> /dev/null || find src figures -name '*.[ch]pp')
+                       'bench/*.hpp' 2> /dev/null || find src figures paper_scripts/tools bench -name '*.[ch]pp')
 readme=$(wc -l < README.md)
 echo "README.md: $readme lines"
 echo "largest files (lines):"
@@ -42,7 +45,10 @@ done
 exceptions=paper_scripts/size_exceptions.txt
 while IFS=$'\t' read -r name lines where; do
   [ "$lines" -gt 80 ] || break
-  case "$where" in src/* | figures/*) ;; *) continue ;; esac
+  case "${where%:*}" in  # the file; a case pattern's * spans folders too
+    src/* | figures/* | paper_scripts/tools/*.cpp | bench/*.cpp | bench/*.hpp) ;;
+    *) continue ;;
+  esac
   if grep -q "^${where%%:*} ${name} " "$exceptions" 2> /dev/null; then continue; fi
   echo "code_size: $name ($where) has $lines lines (at most 80, or an entry in $exceptions)"
   fail=1
