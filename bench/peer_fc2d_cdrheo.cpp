@@ -16,8 +16,6 @@
 //    u, on the scale of q, and of the body velocities v = v_free + M^-1 H^T r, on
 //    the scale of v_free.
 // Prints one table row (header with --header).
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,18 +27,13 @@
 #include "fc2d/fc2d_system.hpp"
 #include "contact/natural_map_error.hpp"
 #include "contact/nlgs.hpp"
+#include "base/cpu_clock.hpp"
 #include "base/error.hpp"
 #include "fc2d/fc2d_problem.hpp"
 
 using namespace cdrheo;
 
 namespace {
-
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 double error_of(const Fc2dSystem& s, const io::Fc2dProblem& p, double mu) {
   std::vector<double> un, ut;
