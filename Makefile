@@ -5,7 +5,7 @@ PRESET ?= quick
 JOBS   ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build test test-unit figures report golden bench bench-peers bench-precision stress incline-height clean
+.PHONY: all deps build test test-unit figures report golden bench bench-peers bench-precision stress incline-height cluster-test clean
 
 all: build
 
@@ -25,7 +25,8 @@ test: build
 test-unit: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L unit
 
-# Every figure driver that exists; PRESET=paper for the paper's sizes. Ends with the report.
+# Every figure driver that exists; PRESET=paper for the paper's sizes, CACHE=dir for another
+# point cache (a cluster's shared one, docs/running.md). Ends with the report.
 figures: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS) --target figure_programs
 	JOBS=$(JOBS) paper_scripts/run_figures.sh $(BUILD) $(PRESET)
@@ -59,6 +60,13 @@ stress: build
 # Incline bulk at H = 25 and 50 <D> (12 deg, mu = 0): bench/results/incline_height.txt.
 incline-height: build
 	$(BUILD)/incline_height --theta 12 --mu 0 --heights 25,50 --threads $(JOBS) --table bench/results/incline_height.txt
+
+# The cluster path for real (not in `make test`): a one-node Slurm of this machine (installs
+# slurm-wlm and munge, as root), the quick points as one array job into a shared cache, the
+# drivers on it against a local run (compare_outputs.sh). Scratch: $(BUILD)/cluster-test.
+cluster-test: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target figure_programs
+	JOBS=$(JOBS) paper_scripts/cluster_test.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) out
