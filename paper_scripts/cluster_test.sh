@@ -105,8 +105,9 @@ done
 # slurmd -C reads this machine's CPUs, sockets and memory as Slurm sees them
 # (a node configured with more than it has would be drained). Everything
 # talks over the loopback address; plugins that need neither cgroups (this
-# is a container-like VM) nor a database; finished jobs stay visible for an
-# hour, so that scontrol can report every task's exit code at the end.
+# is a container-like VM) nor a database; finished jobs stay visible longer
+# than the array may take, so that scontrol can report every task's exit
+# code at the end.
 host=$(hostname -s)
 node=$(slurmd -C | head -n 1)
 [[ "$node" == "NodeName=$host "* ]] || fail "slurmd -C printed '$node', not NodeName=$host"
@@ -130,7 +131,7 @@ SchedulerType=sched/backfill
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2
-MinJobAge=3600
+MinJobAge=$((timeout + 600))
 StateSaveLocation=$slurm/state
 SlurmdSpoolDir=$slurm/spool
 SlurmctldPidFile=$slurm/slurmctld.pid
