@@ -2,6 +2,7 @@
 # both install missing Debian packages first (as root) and build.
 BUILD  ?= build
 PRESET ?= quick
+STUDY  ?=
 JOBS   ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
@@ -25,11 +26,12 @@ test: build
 test-unit: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L unit
 
-# Every figure driver that exists; PRESET=paper for the paper's sizes, CACHE=dir for another
-# point cache (a cluster's shared one, docs/running.md). Ends with the report.
+# Every figure driver that exists; PRESET=paper for the paper's sizes, STUDY=file for a study
+# of your own (docs/studies.md), CACHE=dir for another point cache (a cluster's shared one,
+# docs/running.md). Ends with the report.
 figures: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS) --target figure_programs
-	JOBS=$(JOBS) paper_scripts/run_figures.sh $(BUILD) $(PRESET)
+	JOBS=$(JOBS) paper_scripts/run_figures.sh $(BUILD) $(if $(STUDY),$(STUDY),$(PRESET))
 
 # out/report/index.html and report.pdf from whatever out/ holds now.
 report: build
@@ -66,7 +68,7 @@ incline-height: build
 # drivers on it against a local run (compare_outputs.sh). Scratch: $(BUILD)/cluster-test.
 cluster-test: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS) --target figure_programs
-	JOBS=$(JOBS) paper_scripts/cluster_test.sh $(BUILD)
+	JOBS=$(JOBS) STUDY=$(if $(STUDY),$(STUDY),$(PRESET)) paper_scripts/cluster_test.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) out

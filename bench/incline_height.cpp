@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     auto& common = cli.common();
     app::InclineSweepSettings s;
     app::add_incline_sweep_options(cli, s);
+    for (const char* n : {"--thetas-mu0", "--thetas-mu", "--mu-frictional"}) cli.remove(n);  // --theta, --mu here
     double theta = 12.0, mu = 0.0;
     std::string heights = "25,50", table = "bench/results/incline_height.txt";
     cli.add_range("--theta", theta, 0.0, 90.0, "incline angle", "degrees", true, true);

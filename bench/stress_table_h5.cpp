@@ -91,7 +91,11 @@ int main(int argc, char** argv) {
     if (in_path.empty() || out_path.empty()) throw Error("--in and --out-file are both required");
     io::H5Writer h5(out_path);  // first, so an unwritable destination is named before any work
     const StressTable t = read_stress_table(in_path);
-    io::write_provenance(h5, io::Provenance{"stress_table_h5 (bench/stress.sh)", "stress", 1});
+    io::Provenance prov;
+    prov.program = "stress_table_h5 (bench/stress.sh)";
+    prov.preset = "stress";
+    prov.seed = 1;
+    io::write_provenance(h5, prov);
     std::string names;
     std::vector<std::vector<double>> col(t.columns.size());
     for (const StressCase& c : t.cases) {

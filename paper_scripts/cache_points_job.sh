@@ -11,10 +11,10 @@
 # (Clusters) shows the whole path; `make cluster-test` runs it on a
 # one-node Slurm of this machine (paper_scripts/cluster_test.sh).
 # Usage (the words after CACHE_DIR select the points, as for cache_points):
-#   N=$(BUILD_DIR/cache_points --preset paper --list | head -n 1)
-#   sbatch --array=0-$((N-1)) paper_scripts/cache_points_job.sh BUILD_DIR CACHE_DIR --preset paper
+#   N=$(BUILD_DIR/cache_points --study my_study.toml --list | head -n 1)
+#   sbatch --array=0-$((N-1)) paper_scripts/cache_points_job.sh BUILD_DIR CACHE_DIR --study my_study.toml
 set -euo pipefail
-build=${1:?usage: cache_points_job.sh BUILD_DIR CACHE_DIR --preset NAME}
-cache=${2:?usage: cache_points_job.sh BUILD_DIR CACHE_DIR --preset NAME}
+build=${1:?usage: cache_points_job.sh BUILD_DIR CACHE_DIR --study FILE}
+cache=${2:?usage: cache_points_job.sh BUILD_DIR CACHE_DIR --study FILE}
 shift 2
 exec "$build/cache_points" "$@" --index "${SLURM_ARRAY_TASK_ID:?not a task of an array job}" --cache "$cache" --quiet

@@ -17,15 +17,18 @@
 #   CLUSTER_TEST_DIR  scratch folder (default BUILD_DIR/cluster-test), wiped first
 #   CLUSTER_TIMEOUT   seconds the array may take (default 3600)
 #   JOBS              drivers at once in run_figures.sh (default 2)
+#   STUDY             the study (default quick: studies/quick.toml)
 set -euo pipefail
 
-# The points and figures, in the programs' words (one place to change them).
-SELECT=(--preset quick)
-# run_figures.sh takes the preset's name: the word after --preset.
-figures_preset=${SELECT[1]}
 
 build=$(cd "${1:?usage: cluster_test.sh BUILD_DIR}" && pwd)
 top=$(cd "$(dirname "$0")/.." && pwd)
+# The study whose points and figures are run (STUDY: a shipped study's name
+# or a study file; one place to change them).
+study=${STUDY:-quick}
+if [ -f "$study" ]; then study=$(realpath "$study"); SELECT=(--study "$study")
+else SELECT=(--study "$top/studies/$study.toml"); fi
+figures_study=${SELECT[1]}  # run_figures.sh takes the study file
 work=$(realpath -m "${CLUSTER_TEST_DIR:-$build/cluster-test}")
 timeout=${CLUSTER_TIMEOUT:-3600}
 start=$(date +%s)
@@ -223,12 +226,12 @@ summary+=("cluster cache: all $n points, none left to compute")
 # Each output root holds its cache folder (cache/), so compare_outputs.sh
 # pairs the cache files by their keys as well as the figures' files.
 t0=$(date +%s)
-OUT_ROOT=$work/cluster CACHE=$cluster_cache "$top/paper_scripts/run_figures.sh" "$build" "$figures_preset" ||
+OUT_ROOT=$work/cluster CACHE=$cluster_cache "$top/paper_scripts/run_figures.sh" "$build" "$figures_study" ||
   fail "the drivers on the cluster cache failed"
 cluster_s=$(( $(date +%s) - t0 ))
 summary+=("drivers on the cluster cache: $cluster_s s ($work/cluster)")
 t0=$(date +%s)
-OUT_ROOT=$work/local CACHE=$work/local/cache "$top/paper_scripts/run_figures.sh" "$build" "$figures_preset" ||
+OUT_ROOT=$work/local CACHE=$work/local/cache "$top/paper_scripts/run_figures.sh" "$build" "$figures_study" ||
   fail "the local run failed"
 local_s=$(( $(date +%s) - t0 ))
 summary+=("local run, own cache: $local_s s ($work/local)")

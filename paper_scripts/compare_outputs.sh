@@ -6,7 +6,10 @@
 #           file, text and hash and the overrides, and any in $STRIP_ATTRS)
 #           and with the simulation version cut from cache_key;
 #   tables  (*.dat, *.golden, *.txt, *.tsv) byte for byte, without the
-#           provenance lines of their headers ("# code_version: ...", ...);
+#           provenance lines of their headers ("# code_version: ...", ...,
+#           and a golden file's "# inputs: ..." summary, whose wording is
+#           not a result: the inputs themselves are the study text, the
+#           overrides and every point's cache key);
 #   *.png   byte for byte;
 #   left aside: PDFs, timing.txt, the report folder, lock and checkpoint files.
 # Cache files are named by a hash that includes the simulation version, so
@@ -34,7 +37,7 @@ h5_text() {
 
 # A table without its provenance header lines.
 table_text() {
-  grep -Ev '^#[[:space:]]*(code_version|simulation_version|compiler|program):' "$1"
+  grep -Ev '^#[[:space:]]*(code_version|simulation_version|compiler|program|inputs):' "$1"
 }
 
 # The key of a cache file, simulation version cut (its identity across trees).

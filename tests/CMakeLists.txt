@@ -73,7 +73,9 @@ if(CDRHEO_BASH AND TARGET fig06_scaledlevspacking)
       "duplicate_friction|duplicate_friction.toml|duplicate_friction[.]toml:6: friction mu = 0 is given twice [(]also at line 2[)]"
       "missing_key|missing_key.toml|missing_key[.]toml: missing key"
       "syntax|syntax.toml|syntax[.]toml:2: "
-      "missing_file|no_such_study.toml|cannot read the study file '.*no_such_study[.]toml': no such file")
+      "missing_file|no_such_study.toml|cannot read the study file '.*no_such_study[.]toml': no such file"
+      "unknown_figure|unknown_figure.toml|unknown_figure[.]toml:4: unknown key 'figures[.]fig6' [(]did you mean 'figures[.]fig06'[?][)]"
+      "figure_friction|figure_friction.toml|figure_friction[.]toml:4: figures[.]fig13 names mu = 0[.]3, which no [[][[]friction[]][]] entry has")
   foreach(case IN LISTS CDRHEO_BAD_STUDIES)
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)
@@ -84,6 +86,15 @@ if(CDRHEO_BASH AND TARGET fig06_scaledlevspacking)
                      $<TARGET_FILE:fig06_scaledlevspacking> ${bad}/${file} "${expect}")
     set_tests_properties(study_${name} PROPERTIES LABELS cli TIMEOUT 120)
   endforeach()
+endif()
+
+# A figure the study cannot make: figure 9 without a mu = 0 friction exits
+# 4 with one "not drawn" line naming why, before any run.
+if(CDRHEO_BASH AND TARGET fig09_matchincdensity)
+  add_test(NAME study_not_drawn
+           COMMAND ${CDRHEO_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/studies/check_not_drawn.sh
+                   $<TARGET_FILE:fig09_matchincdensity> ${CMAKE_SOURCE_DIR}/studies/examples/friction.toml)
+  set_tests_properties(study_not_drawn PROPERTIES LABELS cli TIMEOUT 120)
 endif()
 
 # Fast subset of the stability stress table (`make stress` runs the full one).

@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
     double band = 0.15;
     int snapshot = -1;
     app::SnapshotFigureSpec spec{"fig01_lepic", CDRHEO_FIGURE_DIR,
-                                 "packing fraction shown (the nearest point of the mu = 0 sweep)"};
+                                 "packing fraction shown (the nearest point of the figure's first friction sweep, mu = 0 in the paper's study)"};
     spec.add_options = [&](app::Cli& c) {
       c.add_range("--band", band, 0.0, 0.5, "height of the image bands drawn above and below the cell", "L", true);
       c.add_count("--snapshot", snapshot, -1,

@@ -15,6 +15,7 @@
 #include "analysis/point_pair_correlation.hpp"
 #include "base/error.hpp"
 #include "cli/cli.hpp"
+#include "cli/not_drawn.hpp"
 #include "figkit/density_sweep_output.hpp"
 #include "figkit/figure_output.hpp"
 #include "figkit/pair_correlation_output.hpp"
@@ -28,7 +29,7 @@ namespace {
 // The densest trusted point of the sweep.
 const app::ShearPointResult& densest_trusted(const app::SweepOutcome& o) {
   const auto trusted = app::trusted_points(o);
-  if (trusted.empty()) throw Error("no point of the mu = 0 sweep is trusted: nothing to show");
+  if (trusted.empty()) throw Error("no point of the sweep is trusted: nothing to show");
   std::size_t best = trusted.front();
   for (std::size_t k : trusted)
     if (o.results[k].point.nu > o.results[best].point.nu) best = k;
@@ -80,7 +81,9 @@ int main(int argc, char** argv) {
     cli.parse();
     s.base.seed = common.seed;
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<app::ShearPoint> pts = app::density_sweep(s, false);
+    if (s.frictions.empty()) throw app::NotDrawn("the study gives this figure no shear densities");
+    const double mu = s.frictions.front().mu;  // the paper's: mu = 0
+    const std::vector<app::ShearPoint> pts = app::density_sweep(s, mu);
 
     char inputs[256];
     std::snprintf(inputs, sizeof inputs, "N=%zu strain=%g window=[%g,%g] dstrain=%g tol=%g points=%zu bin=%g d_max=%g",
@@ -95,7 +98,7 @@ int main(int argc, char** argv) {
     app::write_pair_correlation_tables(out, r, a);
     io::H5Writer h5(out.file("fig03_paircorr.h5"));
     io::write_provenance(h5, out.provenance());
-    app::write_sweep_h5(h5, "/sweep_mu0", o);
+    app::write_sweep_h5(h5, "/sweep_" + app::friction_tag(mu), o);
     app::write_shear_point(h5, "/point", r);
     app::write_pair_correlation_h5(h5, "/g", r, a);
     h5.commit();

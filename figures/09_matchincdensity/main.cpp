@@ -15,7 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "base/error.hpp"
 #include "cli/cli.hpp"
+#include "cli/not_drawn.hpp"
 #include "figkit/cross_geometry_figure.hpp"
 #include "analysis/curve_distance.hpp"
 #include "figkit/figure_output.hpp"
@@ -32,14 +34,14 @@ constexpr double kMaxExtrapolation = 0.01;
 // Distances of the steady incline points from the shear curves: distance.dat,
 // /distance in the HDF5 and the plot's key (keys.gp).
 void write_distances(const app::CrossGeometryFigure& f) {
-  const app::CrossGeometryRuns& r = f.runs;
+  const app::FrictionRuns& r = *f.runs.at(0.0);
   app::FigureOutput& out = f.out;
   io::H5Writer& h5 = f.h5;
-  const auto steady = r.incline_mu0.steady_points();
+  const auto steady = r.incline.steady_points();
   std::vector<std::string> names = {"theta_deg", "nu", "nu_err"};
   std::vector<std::vector<double>> cols(3);
   for (std::size_t k : steady) {
-    const auto& p = r.incline_mu0.points[k];
+    const auto& p = r.incline.points[k];
     cols[0].push_back(p.theta_deg);
     cols[1].push_back(p.bulk.at("nu").mean);
     cols[2].push_back(p.bulk.at("nu").error);
@@ -47,13 +49,13 @@ void write_distances(const app::CrossGeometryFigure& f) {
   std::ofstream keys(out.file("keys.gp"));
   std::vector<std::string> summary;
   for (const auto& q : kQuantities) {
-    const app::Curve curve = app::shear_curve(r.shear_mu0, q);
+    const app::Curve curve = app::shear_curve(r.shear, q);
     std::vector<double> inc, inc_err, sh, sh_err, comb, z, extra;
     std::string key_text;
     double max_abs = 0, chi2 = 0;
     int compared = 0;
     for (std::size_t k : steady) {
-      const auto& p = r.incline_mu0.points[k];
+      const auto& p = r.incline.points[k];
       const auto d = app::distance_to_curve(curve, p.bulk.at("nu").mean, p.bulk.at("nu").error, p.bulk.at(q).mean,
                                             p.bulk.at(q).error, kMaxExtrapolation);
       inc.push_back(p.bulk.at(q).mean);
@@ -111,11 +113,18 @@ void write_distances(const app::CrossGeometryFigure& f) {
 
 int main(int argc, char** argv) {
   return app::run_main("fig09_matchincdensity", argc, argv, [](app::Cli& cli) {
-    return app::run_cross_geometry_figure(cli, "fig09_matchincdensity", CDRHEO_FIGURE_DIR, {}, nullptr,
+    app::CrossGeometrySettings s;
+    s.frictionless_only = true;
+    const auto need_mu0 = [](app::CrossGeometrySettings& set) {
+      if (set.shear.frictions.empty() || set.incline.frictions.empty())
+        throw app::NotDrawn("figure 9 compares the mu = 0 incline with the mu = 0 shear sweep: the study needs a mu = 0 "
+                       "[[friction]] entry with densities and angles");
+    };
+    return app::run_cross_geometry_figure(cli, "fig09_matchincdensity", CDRHEO_FIGURE_DIR, s, need_mu0,
                                           [](const app::CrossGeometryFigure& f) {
                                             write_distances(f);
                                             app::golden_incline_sweep(
-                                                f.out, f.runs.incline_mu0, "mu0",
+                                                f.out, f.runs.at(0.0)->incline, "mu0",
                                                 {"nu", "sigma_over_p", "gd_over_sqrtT", "T_over_p"});
                                           });
   });

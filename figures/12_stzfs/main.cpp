@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   return app::run_main("fig12_stzfs", argc, argv, [](app::Cli& cli) {
     Options o;
     app::SnapshotFigureSpec spec{"fig12_stzfs", CDRHEO_FIGURE_DIR,
-                                 "packing fraction (the nearest point of the mu = 0 sweep)"};
+                                 "packing fraction (the nearest point of the figure's first friction sweep, mu = 0 in the paper's study)"};
     spec.add_options = [&](app::Cli& c) { add_options(c, o); };
     spec.inputs = [&] {
       char s[160];

@@ -1,15 +1,16 @@
-// Computes every cached point of a preset in one pool over all cores: the
-// incline point of figures 2 and 8, the shear density sweeps (mu = 0 and
-// 0.4) and the incline angle sweeps that figures 1, 3, 6, 7, 9, 10, 12, 13
-// and 14 read, costliest first (incline, then the densest shear points) so
-// that no core idles at the end. In the paper preset the point of figures 2
-// and 8 is the 12 degree point of the mu = 0 sweep: listed once.
+// Computes every cached point of a study in one pool over all cores: the
+// incline point of figures 2 and 8, the shear density sweeps and the
+// incline angle sweeps of every friction of the study, which figures 1, 3,
+// 6, 7, 9, 10, 12, 13 and 14 read, costliest first (incline, then the
+// densest shear points, the highest friction first) so that no core idles
+// at the end. In the paper study the point of figures 2 and 8 is the 12
+// degree point of the mu = 0 sweep: listed once.
 // `make figures` calls it before the drivers, which then only read the
 // cache: without it, two drivers run side by side would each work through
 // their sweeps on one core, and the shared points would make one wait for
 // the other (the cache's file locks keep them from computing a point twice).
 // On a cluster, each point is one job of an array (--list, --index).
-//   cache_points --preset paper --threads 2
+//   cache_points --study studies/examples/friction.toml --threads 2
 //   cache_points --preset paper --list                      # number of points, then one line each
 //   cache_points --preset paper --index 7 --cache /shared/cdrheo-cache
 //   cache_points --preset paper --keys                      # every point's key inputs, one line each
@@ -55,10 +56,15 @@ std::vector<Job> jobs_costliest_first(const app::CrossGeometrySettings& s, const
     jobs.push_back({true, {}, p, name, key});
   };
   add_incline(figure_point, "incline (figures 2, 8)");
-  for (bool frictional : {true, false})
-    for (const auto& p : app::angle_sweep(s.incline, frictional)) add_incline(p, "incline");
-  for (bool frictional : {true, false}) {
-    auto pts = app::density_sweep(s.shear, frictional);
+  // The larger the friction, the more sweeps per step: highest mu first.
+  auto by_mu = [](std::vector<app::FrictionPoints> list) {
+    std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.mu > b.mu; });
+    return list;
+  };
+  for (const auto& f : by_mu(s.incline.frictions))
+    for (const auto& p : app::angle_sweep(s.incline, f.mu)) add_incline(p, "incline");
+  for (const auto& f : by_mu(s.shear.frictions)) {
+    auto pts = app::density_sweep(s.shear, f.mu);
     std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.nu > b.nu; });
     for (const auto& p : pts) {
       std::snprintf(name, sizeof name, "shear nu=%.3f mu=%.2f N=%zu", p.nu, p.shear.mu, p.n);
@@ -83,7 +89,6 @@ struct Options {
 void add_options(app::Cli& cli, Options& o) {
   // Only the cache is written: no figure folder, no plot.
   for (const char* name : {"--out", "--no-plot"}) cli.remove(name);
-  o.s.frictional = true;
   app::add_cross_geometry_options(cli, o.s);
   cli.add_count("--index", o.index, -1, "compute only this point, 0-based (see --list); -1: all");
   cli.add_flag("--list", o.list, "print the number of points and one line per point, run nothing");

@@ -9,6 +9,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "base/error.hpp"
+#include "cli/not_drawn.hpp"
 #include "cli/output_dir.hpp"
 
 namespace cdrheo::app {
@@ -307,6 +309,9 @@ int run_main(const char* program, int argc, char** argv, std::function<int(Cli&)
       std::fprintf(stderr, "Run with --help for options.\n");
       return 2;
     }
+  } catch (const NotDrawn& e) {
+    std::fprintf(stderr, "%s: not drawn: %s\n", program, e.what());
+    return kExitNotDrawn;
   } catch (const std::exception& e) {  // cdrheo::Error and everything else with a what()
     print_error(program, e.what());
     return 1;

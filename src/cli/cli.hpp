@@ -119,7 +119,9 @@ class Cli {
 
 // Runs body(cli) and never lets an exception escape. Returns body's result,
 // 0 after --help, 2 for a command-line error ("<program>: error: <message>"
-// plus a hint), 1 for any other error ("<program>: error: <what>").
+// plus a hint), 4 (kExitNotDrawn, cli/not_drawn.hpp) for a figure the study
+// cannot make ("<program>: not drawn: <why>"), 1 for any other error
+// ("<program>: error: <what>").
 int run_main(const char* program, int argc, char** argv, std::function<int(Cli&)> body);
 
 // requested > 0 is returned as is; 0 means all cores (at least 1).

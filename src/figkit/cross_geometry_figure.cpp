@@ -1,26 +1,27 @@
 #include "figkit/cross_geometry_figure.hpp"
+#include "cli/not_drawn.hpp"
 
 #include <chrono>
 #include <cstdio>
 
+#include "base/error.hpp"
 #include "figkit/angle_sweep_output.hpp"
 #include "figkit/density_sweep_output.hpp"
 
 namespace cdrheo::app {
 
-void write_cross_geometry(FigureOutput& out, io::H5Writer& h5, const CrossGeometrySettings& s,
-                          const CrossGeometryRuns& r) {
+void write_cross_geometry(FigureOutput& out, io::H5Writer& h5, const CrossGeometryRuns& r) {
   const auto hdr = out.header_lines();
-  write_sweep_h5(h5, "/shear_mu0", r.shear_mu0);
-  write_sweep_table(out.file("shear_mu0.dat"), r.shear_mu0, hdr);
-  write_incline_sweep_h5(h5, "/incline_mu0", r.incline_mu0);
-  write_incline_sweep_table(out.file("incline_mu0.dat"), r.incline_mu0, hdr);
-  if (s.frictional) {
-    const std::string tag = friction_tag(s.incline.mu_frictional);
-    write_sweep_h5(h5, std::string("/shear_") + tag, r.shear_muf);
-    write_sweep_table(out.file(std::string("shear_") + tag + ".dat"), r.shear_muf, hdr);
-    write_incline_sweep_h5(h5, std::string("/incline_") + tag, r.incline_muf);
-    write_incline_sweep_table(out.file(std::string("incline_") + tag + ".dat"), r.incline_muf, hdr);
+  for (const FrictionRuns& f : r.frictions) {
+    const std::string tag = friction_tag(f.mu);
+    if (!f.shear.results.empty()) {
+      write_sweep_h5(h5, "/shear_" + tag, f.shear);
+      write_sweep_table(out.file("shear_" + tag + ".dat"), f.shear, hdr);
+    }
+    if (!f.incline.points.empty()) {
+      write_incline_sweep_h5(h5, "/incline_" + tag, f.incline);
+      write_incline_sweep_table(out.file("incline_" + tag + ".dat"), f.incline, hdr);
+    }
   }
 }
 
@@ -50,12 +51,14 @@ int run_cross_geometry_figure(Cli& cli, const std::string& name, const std::stri
   cli.parse();
   finish_cross_geometry_options(common, s);
   if (after_parse) after_parse(s);
+  if (s.shear.frictions.empty() && s.incline.frictions.empty())
+    throw NotDrawn("the study gives this figure no shear densities and no incline angles");
   const auto t0 = std::chrono::steady_clock::now();
   FigureOutput out(cli, name, describe_inputs(s), figure_dir);
   const CrossGeometryRuns r = run_cross_geometry(s);
   io::H5Writer h5(out.file(name + ".h5"));
   io::write_provenance(h5, out.provenance());
-  write_cross_geometry(out, h5, s, r);
+  write_cross_geometry(out, h5, r);
   analyse({common, s, r, out, h5});
   h5.commit();
   return out.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

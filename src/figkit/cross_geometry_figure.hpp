@@ -12,10 +12,10 @@
 
 namespace cdrheo::app {
 
-// HDF5 groups /shear_mu0, /incline_mu0 (and /shear_mu0.4, /incline_mu0.4)
-// and the tables shear_mu0.dat, incline_mu0.dat (...).
-void write_cross_geometry(FigureOutput& out, io::H5Writer& h5, const CrossGeometrySettings& s,
-                          const CrossGeometryRuns& r);
+// Per friction run (tag: friction_tag), the HDF5 groups /shear_<tag> and
+// /incline_<tag> and the tables shear_<tag>.dat and incline_<tag>.dat, each
+// where that friction has points in that geometry.
+void write_cross_geometry(FigureOutput& out, io::H5Writer& h5, const CrossGeometryRuns& r);
 
 // What a cross-geometry figure's own analysis receives.
 struct CrossGeometryFigure {

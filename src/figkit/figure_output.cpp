@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <unistd.h>
 
 #include "base/error.hpp"
@@ -44,6 +45,27 @@ void remove_abandoned_staging(const std::filesystem::path& dir, const std::strin
     }
     if (abandoned) fs::remove_all(e.path(), ec);
   }
+}
+
+// Moves the staged files into dir and removes those of the previous run
+// (listed in dir/.cdrheo_files) that this run did not write; files cdrheo
+// did not write are never touched.
+void replace_outputs(const std::filesystem::path& staging, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  const fs::path manifest = dir / ".cdrheo_files";
+  std::set<std::string> now;
+  fs::create_directories(staging);
+  for (const auto& e : fs::directory_iterator(staging)) {
+    now.insert(e.path().filename().string());
+    fs::rename(e.path(), dir / e.path().filename());
+  }
+  fs::remove(staging);
+  std::ifstream old(manifest);
+  for (std::string leaf; std::getline(old, leaf);)
+    if (!leaf.empty() && leaf.find('/') == std::string::npos && !now.count(leaf)) fs::remove(dir / leaf);
+  old.close();
+  std::ofstream m(manifest);
+  for (const auto& leaf : now) m << leaf << "\n";
 }
 
 }  // namespace
@@ -107,16 +129,19 @@ void FigureOutput::golden_steady(const std::string& key, const measure::MeanErro
   golden(key, me.mean, 0.0, k * inflation * me.error, why);
 }
 
+void FigureOutput::not_drawn(const std::string& what) { not_drawn_.push_back(what); }
+
 int FigureOutput::finish(double wall_seconds) {
   io::write_golden(file("golden_candidate.golden"), golden_);
   {
     std::ofstream t(file("timing.txt"));
     t << "program " << name_ << "\npreset " << prov_.preset << "\nwall_seconds " << wall_seconds << "\n";
   }
-  std::filesystem::create_directories(staging_);
-  for (const auto& e : std::filesystem::directory_iterator(staging_))
-    std::filesystem::rename(e.path(), dir_ / e.path().filename());
-  std::filesystem::remove(staging_);
+  if (!not_drawn_.empty()) {
+    std::ofstream t(file("not_drawn.txt"));
+    for (const auto& w : not_drawn_) t << w << "\n";
+  }
+  replace_outputs(staging_, dir_);
   if (!no_plot_) {
     const std::string script = figure_dir_ + "/plot.gp";
     io::run_gnuplot(script, dir_.string(), (dir_ / name_).string());

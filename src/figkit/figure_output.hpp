@@ -46,8 +46,15 @@ class FigureOutput {
   // blocking to reach its plateau near jamming.
   void golden_steady(const std::string& key, const measure::MeanError& me);
 
-  // Writes golden_candidate.golden and timing.txt, moves every staged file
-  // into dir(), then runs <figure_dir>/plot.gp
+  // A part of the figure the study's points cannot make (figure 13's
+  // alpha(nu) fit without a mu = 0 sweep): a line of not_drawn.txt, which
+  // the report lists.
+  void not_drawn(const std::string& what);
+
+  // Writes golden_candidate.golden, timing.txt and not_drawn.txt, moves
+  // every staged file into dir() and removes the files an earlier run wrote
+  // there that this one did not (a friction the study no longer has: the
+  // list is kept in dir()/.cdrheo_files), then runs <figure_dir>/plot.gp
   // unless --no-plot. Returns the driver's exit code (0).
   int finish(double wall_seconds);
 
@@ -57,6 +64,7 @@ class FigureOutput {
   io::Provenance prov_;
   bool no_plot_;
   io::GoldenFile golden_;
+  std::vector<std::string> not_drawn_;
 };
 
 }  // namespace cdrheo::app

@@ -18,7 +18,7 @@ int run_snapshot_figure(Cli& cli, const SnapshotFigureSpec& spec,
   cli.parse();
   s.base.seed = common.seed;
   const auto t0 = std::chrono::steady_clock::now();
-  const ShearPoint pt = sweep_point_at(s, false, nu);
+  const ShearPoint pt = sweep_point_at(s, nu);
 
   char inputs[256];
   std::snprintf(inputs, sizeof inputs, "N=%zu nu=%g mu=%g strain=%g window=[%g,%g] dstrain=%g tol=%g", pt.n, pt.nu,

@@ -1,9 +1,11 @@
 #include "figkit/sweep_figure.hpp"
+#include "cli/not_drawn.hpp"
 
 #include <chrono>
 #include <cstdio>
 
 #include "figkit/density_sweep_output.hpp"
+#include "base/error.hpp"
 #include "io/provenance.hpp"
 
 namespace cdrheo::app {
@@ -24,29 +26,28 @@ int run_sweep_figure(Cli& cli, const SweepFigure& fig) {
   add_sweep_options(cli, s);
   cli.parse();
   s.base.seed = common.seed;
+  if (s.frictions.empty()) throw NotDrawn("the study gives this figure no shear densities");
   const auto t0 = std::chrono::steady_clock::now();
+  std::string points;
+  for (const auto& f : s.frictions) points += (points.empty() ? "" : "+") + std::to_string(f.values.size());
   char inputs[256];
-  std::snprintf(inputs, sizeof inputs, "N=%zu strain=%g window=[%g,%g] dstrain=%g tol=%g points=%zu+%zu", s.base.n,
+  std::snprintf(inputs, sizeof inputs, "N=%zu strain=%g window=[%g,%g] dstrain=%g tol=%g points=%s (%s)", s.base.n,
                 s.base.strain, s.base.avg_from, s.base.strain, s.base.shear.dstrain, s.base.shear.tol,
-                s.nu_frictionless.size(), fig.frictional ? s.nu_frictional.size() : 0);
+                points.c_str(), friction_list_text(s.frictions).c_str());
   FigureOutput out(cli, fig.name, inputs, fig.figure_dir);
 
   const SweepOptions so = sweep_run_options(s, common, fig.name.substr(0, 5));
-  const DensitySweeps all = run_density_sweeps(s, fig.frictional, so);
-  const SweepOutcome &mu0 = all.mu0, &muf = all.muf;
+  const DensitySweeps all = run_density_sweeps(s, so);
 
   io::H5Writer h5(out.file(fig.name + ".h5"));
   io::write_provenance(h5, out.provenance());
-  write_sweep_h5(h5, "/mu0", mu0);
-  write_sweep_table(out.file("sweep_mu0.dat"), mu0, out.header_lines());
-  golden_sweep_points(out, mu0, fig.quantities, "mu0");
-  if (fig.frictional) {
-    const std::string tag = friction_tag(s.mu_frictional);
-    write_sweep_h5(h5, "/" + tag, muf);
-    write_sweep_table(out.file("sweep_" + tag + ".dat"), muf, out.header_lines());
-    golden_sweep_points(out, muf, fig.quantities, tag);
+  for (const auto& f : all.sweeps) {
+    const std::string tag = friction_tag(f.mu);
+    write_sweep_h5(h5, "/" + tag, f.outcome);
+    write_sweep_table(out.file("sweep_" + tag + ".dat"), f.outcome, out.header_lines());
+    golden_sweep_points(out, f.outcome, fig.quantities, tag);
   }
-  if (fig.extra) fig.extra(out, h5, mu0, fig.frictional ? &muf : nullptr);
+  if (fig.extra) fig.extra(out, h5, all);
   h5.commit();
   if (!common.quiet)
     std::fprintf(stderr, "[%s] %d points computed, %d from cache\n", so.label.c_str(), all.computed, all.cached);

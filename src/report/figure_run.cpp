@@ -43,6 +43,11 @@ GoldenStatus golden_status(const FigureRun& run, const fs::path& golden_dir) {
   }
   const fs::path candidate = run.dir / "golden_candidate.golden";
   const fs::path reference = golden_dir / (run.program + ".golden");
+  if (!fs::exists(candidate) && !run.not_drawn.empty()) {
+    g.state = GoldenStatus::State::not_compared;
+    g.note = "the study cannot draw it";
+    return g;
+  }
   if (!fs::exists(candidate)) {
     g.state = GoldenStatus::State::no_candidate;
     g.note = "the run wrote no golden_candidate.golden";
@@ -92,7 +97,8 @@ std::vector<fs::path> find_figure_folders(const fs::path& out_root) {
   if (!fs::is_directory(out_root, ec)) return out;
   for (const auto& e : fs::directory_iterator(out_root)) {
     if (!e.is_directory() || figure_number(e.path().filename().string()) == 0) continue;
-    bool has_output = fs::exists(e.path() / "timing.txt") || fs::exists(e.path() / kLastRunFailedFile);
+    bool has_output = fs::exists(e.path() / "timing.txt") || fs::exists(e.path() / kLastRunFailedFile) ||
+                      fs::exists(e.path() / kNotDrawnFile);
     for (const auto& f : fs::directory_iterator(e.path()))
       if (f.path().extension() == ".h5") has_output = true;
     if (has_output) out.push_back(e.path());
@@ -138,6 +144,9 @@ FigureRun read_figure_run(const fs::path& dir, const fs::path& golden_dir) {
       if (!line.empty()) all += (all.empty() ? "" : " ") + line;
     run.last_failure = all.empty() ? std::string("(no message)") : all;
   }
+  if (std::ifstream f(dir / kNotDrawnFile); f)
+    for (std::string line; std::getline(f, line);)
+      if (!line.empty()) run.not_drawn.push_back(line);
   run.golden = golden_status(run, golden_dir);
   return run;
 }

@@ -37,13 +37,17 @@ struct FigureRun {
   // The driver's last run failed (make figures writes last_run_failed.txt
   // with its error line): what the folder holds is from an earlier run.
   std::optional<std::string> last_failure;
+  // What the study's points cannot make (not_drawn.txt: the whole figure,
+  // written by make figures, or a part, written by the driver), one line each.
+  std::vector<std::string> not_drawn;
 };
 
 // The marker file a failed driver run leaves in its output folder.
 inline constexpr const char* kLastRunFailedFile = "last_run_failed.txt";
+inline constexpr const char* kNotDrawnFile = "not_drawn.txt";
 
 // Folders of out_root whose name starts with figNN_ and that hold a
-// timing.txt or an .h5 file, by name.
+// timing.txt, an .h5 file, a failure or a not-drawn note, by name.
 std::vector<std::filesystem::path> find_figure_folders(const std::filesystem::path& out_root);
 
 // Reads one folder. golden_dir holds <program>.golden; the comparison is the

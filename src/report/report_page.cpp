@@ -173,6 +173,7 @@ void run_block(const FigureRun& run, PageState& p) {
   if (run.last_failure)
     s += "<p class=\"missing\"><b>The last run failed:</b> " + escape(*run.last_failure) +
          " Whatever is shown here is from an earlier run (see its provenance).</p>\n";
+  for (const auto& w : run.not_drawn) s += "<p class=\"warn\"><b>Not drawn from this study:</b> " + escape(w) + "</p>\n";
   s += provenance_line(run) + golden_html(run.golden);
   if (run.golden.state == S::pass) ++p.outcome.golden_pass;
   if (run.golden.state == S::fail || run.golden.state == S::error) ++p.outcome.golden_fail;
@@ -216,7 +217,8 @@ std::string summary_table(const std::vector<PaperFigure>& catalog, const std::ma
     for (const FigureRun* r : it->second)
       s += "<tr><td><a href=\"#fig" + std::to_string(n) + "\">" + std::to_string(n) + "</a></td><td>" + escape(label) +
            "</td><td" + (r->last_failure ? " class=\"missing\"" : "") + "><a href=\"#run-" + escape(r->folder) + "\">" +
-           escape(r->folder) + "</a>" + (r->last_failure ? " (last run failed)" : "") + "</td><td><span class=\"badge " +
+           escape(r->folder) + "</a>" + (r->last_failure ? " (last run failed)" : "") +
+           (r->not_drawn.empty() ? "" : " (not drawn in part or whole)") + "</td><td><span class=\"badge " +
            badge_class(r->golden) + "\">" + escape(golden_summary(r->golden)) + "</span></td><td>" + escape(r->preset) +
            "</td><td>" + escape(seconds_text(r->wall_seconds)) + "</td></tr>\n";
   };
@@ -290,6 +292,17 @@ void bench_sections(PageState& p) {
   s += "</section>\n";
 }
 
+// What the study's points cannot make, figure by figure (figure 9 and the
+// alpha(nu) fit are mu = 0 figures, ...); nothing if it can make everything.
+void not_drawn_section(const std::vector<FigureRun>& runs, PageState& p) {
+  std::string items;
+  for (const auto& r : runs)
+    for (const auto& w : r.not_drawn)
+      items += "<li><a href=\"#run-" + escape(r.folder) + "\">" + escape(r.folder) + "</a>: " + escape(w) + "</li>\n";
+  if (items.empty()) return;
+  p.body += "<section id=\"not-drawn\"><h2>What this study cannot draw</h2>\n<ul>\n" + items + "</ul></section>\n";
+}
+
 void provenance_section(const std::vector<FigureRun>& runs, PageState& p) {
   std::string& s = p.body;
   s += "<section id=\"provenance\"><h2>Provenance</h2>\n<p>Report written by <code>report</code> built from code " +
@@ -346,6 +359,9 @@ ReportOutcome write_report(const ReportInputs& in) {
     if (!in_catalog.count(n)) figure_section(nullptr, n, rs, p);
   const std::string figures_html = std::move(p.body);
   p.body.clear();
+  not_drawn_section(runs, p);
+  const std::string not_drawn_html = std::move(p.body);
+  p.body.clear();
   stz_section(by_number, p);
   bench_sections(p);
   provenance_section(runs, p);
@@ -361,7 +377,7 @@ ReportOutcome write_report(const ReportInputs& in) {
                      "(2005). Outputs read from <code>" + escape(in.out_root.string()) + "</code>.</p>\n" +
                      "<p id=\"image-check\" class=\"note\"></p>\n<p><b>" + escape(head) + "</b>. Sections: " +
                      "<a href=\"#stz\">STZ fit</a> · <a href=\"#stability\">stability</a> · <a href=\"#bench\">benchmarks</a> · " +
-                     "<a href=\"#provenance\">provenance</a>.</p>\n" + summary_table(catalog, by_number) + figures_html +
+                     "<a href=\"#provenance\">provenance</a>.</p>\n" + summary_table(catalog, by_number) + not_drawn_html + figures_html +
                      p.body + "<script>" + image_check_script() + "</script>\n</body></html>\n";
   write_atomically(in.report_dir / "index.html", page);
   return p.outcome;

@@ -2,7 +2,7 @@
 // A sweep: a list of independent shear state points. Each point is computed
 // (or read back from its cache file, see shear_store.hpp) on its own, so the
 // points run in parallel here (--threads) or as separate jobs on a cluster
-// (tools/shear_sweep_point); the results do not depend on which.
+// (cache_points --index); the results do not depend on which.
 #include <string>
 #include <vector>
 

@@ -5,6 +5,7 @@
 #include "cli/number_list.hpp"
 #include "study/cache_option.hpp"
 #include "study/presets.hpp"
+#include "base/error.hpp"
 
 namespace cdrheo::app {
 
@@ -12,9 +13,10 @@ void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_opt
   InclinePoint& b = s.base;
   if (cache_option) add_cache_option(cli, s.cache_dir);
   cli.add_string("--thetas-mu0", s.thetas_mu0_text, "incline angles of the mu = 0 sweep, degrees, comma-separated");
-  cli.add_string("--thetas-mu", s.thetas_mu_text, "incline angles of the frictional sweep, degrees, comma-separated");
-  cli.add_positive("--mu-frictional", s.mu_frictional, "friction coefficient of the frictional incline sweep",
-                   "dimensionless");
+  cli.add_string("--thetas-mu", s.thetas_mu_text,
+                 "incline angles of the study's one frictional sweep, degrees, comma-separated");
+  cli.add_nonneg("--mu-frictional", s.mu_frictional,
+                 "friction coefficient of the study's one frictional incline sweep", "dimensionless");
   cli.add_positive("--incline-H", b.pile.H_D, "incline pile height", "mean diameters <D> = 1.4");
   cli.add_positive("--incline-Lx", b.pile.Lx_D, "incline strip width, periodic in x", "mean diameters");
   cli.add_positive("--incline-dt", b.incline.dt, "incline time step", "sqrt(length/g); sqrt(<D>/g) = 1.183");
@@ -29,34 +31,70 @@ void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_opt
                  "mean diameters");
   cli.add_positive("--incline-tol", b.incline.tol, "incline NLGS relative tolerance", "dimensionless");
   cli.add_count("--incline-max-sweeps", b.incline.max_sweeps, 1, "incline NLGS sweep cap per step");
-  on_study(cli, [&s](const Study& st) { apply_incline_sweep_preset(st, s); });
+  on_study(cli, [&s, figure = figure_key(cli.program())](const Study& st) {
+    apply_incline_sweep_preset(st, s, figure);
+  });
 }
 
-void finish_incline_sweep_options(const CommonOptions& common, InclineSweepSettings& s) {
+namespace {
+
+// The list's entry of friction mu given these values (added if absent).
+void set_values(std::vector<FrictionPoints>& list, double mu, std::vector<double> values) {
+  FrictionPoints* f = find_friction(list, mu);
+  if (!f) {
+    list.push_back({mu, {}});
+    f = &list.back();
+  }
+  f->values = std::move(values);
+}
+
+void rename_friction(std::vector<FrictionPoints>& list, double from, double to) {
+  if (FrictionPoints* f = find_friction(list, from)) f->mu = to;
+}
+
+std::vector<double> angles_of(const std::string& text, const std::string& option) {
+  return parse_number_list(text, option, 0, 90, "an angle in (0, 90) degrees");
+}
+
+}  // namespace
+
+void finish_incline_sweep_options(const CommonOptions& common, InclineSweepSettings& s,
+                                  std::vector<FrictionPoints>* densities) {
   s.base.seed = common.seed;
   s.threads = resolve_threads(common.threads);
   s.quiet = common.quiet;
-  s.theta_frictionless = parse_number_list(s.thetas_mu0_text, "--thetas-mu0", 0, 90, "an angle in (0, 90) degrees");
-  s.theta_frictional = parse_number_list(s.thetas_mu_text, "--thetas-mu", 0, 90, "an angle in (0, 90) degrees");
-  for (bool f : {false, true})
-    for (const auto& p : angle_sweep(s, f)) check_incline_point(p);
+  const auto& d = s.study_defaults;
+  const bool mu_given = s.mu_frictional != d.mu_frictional, thetas_given = s.thetas_mu_text != d.thetas_mu;
+  if (mu_given && !(s.mu_frictional > 0)) throw CLI::ValidationError("--mu-frictional", "must be > 0, got 0");
+  if ((mu_given || thetas_given) && d.mu_frictional == 0)
+    throw Error(std::string(mu_given ? "--mu-frictional" : "--thetas-mu") +
+                ": the study has no single frictional [[friction]] entry to change; give the frictions in a study file");
+  if (s.thetas_mu0_text != d.thetas_mu0) set_values(s.frictions, 0.0, angles_of(s.thetas_mu0_text, "--thetas-mu0"));
+  if (thetas_given) set_values(s.frictions, d.mu_frictional, angles_of(s.thetas_mu_text, "--thetas-mu"));
+  if (mu_given) {
+    rename_friction(s.frictions, d.mu_frictional, s.mu_frictional);
+    if (densities) rename_friction(*densities, d.mu_frictional, s.mu_frictional);
+  }
+  for (const auto& f : s.frictions)
+    for (const auto& p : angle_sweep(s, f.mu)) check_incline_point(p);
 }
 
-std::vector<InclinePoint> angle_sweep(const InclineSweepSettings& s, bool frictional) {
+std::vector<InclinePoint> angle_sweep(const InclineSweepSettings& s, double mu) {
   std::vector<InclinePoint> pts;
-  for (double theta : frictional ? s.theta_frictional : s.theta_frictionless) {
+  const FrictionPoints* f = find_friction(s.frictions, mu);
+  for (double theta : f ? f->values : std::vector<double>{}) {
     InclinePoint p = s.base;
     p.incline.theta_deg = theta;
-    p.incline.mu = frictional ? s.mu_frictional : 0.0;
+    p.incline.mu = mu;
     pts.push_back(p);
   }
   return pts;
 }
 
-InclineSweepOutcome run_incline_sweep(const InclineSweepSettings& s, bool frictional) {
+InclineSweepOutcome run_incline_sweep(const InclineSweepSettings& s, double mu) {
   char label[32];
-  std::snprintf(label, sizeof label, "incline mu=%g", frictional ? s.mu_frictional : 0.0);
-  return run_incline_points(angle_sweep(s, frictional), {s.cache_dir, s.threads, s.quiet, label});
+  std::snprintf(label, sizeof label, "incline mu=%g", mu);
+  return run_incline_points(angle_sweep(s, mu), {s.cache_dir, s.threads, s.quiet, label});
 }
 
 }  // namespace cdrheo::app

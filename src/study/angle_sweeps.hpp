@@ -10,37 +10,47 @@
 #include "run/incline_point.hpp"
 #include "store/incline_sweep.hpp"
 #include "store/point_cache.hpp"
+#include "study/friction_points.hpp"
 
 namespace cdrheo::app {
 
 struct InclineSweepSettings {
-  InclinePoint base;                        // sizes, time step, windows (theta and mu are set per point)
-  std::vector<double> theta_frictionless;   // degrees, mu = 0
-  std::vector<double> theta_frictional;     // degrees, mu = mu_frictional
-  double mu_frictional = 0.4;
+  InclinePoint base;                      // sizes, time step, windows (theta and mu are set per point)
+  std::vector<FrictionPoints> frictions;  // angles in degrees per friction coefficient, the study's order
   std::string cache_dir = kDefaultCacheDir;
-  unsigned threads = 1;                     // points in parallel
+  unsigned threads = 1;                   // points in parallel
   bool quiet = false;
-  // Command-line text of the angle lists ("8,12,16"), set by the preset and
-  // --thetas-mu0 / --thetas-mu, parsed by finish_incline_sweep_options.
+  // --thetas-mu0 "8,12,16": the angles of mu = 0; --thetas-mu and
+  // --mu-frictional: the angles and the coefficient of the study's one
+  // frictional entry. Set from the study, applied by
+  // finish_incline_sweep_options where they differ from it.
   std::string thetas_mu0_text, thetas_mu_text;
+  double mu_frictional = 0;  // 0: the study has no single frictional entry
+  struct {
+    std::string thetas_mu0, thetas_mu;
+    double mu_frictional = 0;
+  } study_defaults;
 };
 
 // --incline-H --incline-Lx --incline-dt --incline-t-max --incline-t-min --incline-t-avg
 // --incline-block-time --incline-bulk-margin --incline-tol --incline-max-sweeps
-// --thetas-mu0 --thetas-mu --mu-frictional, preset-aware (all incline ones
+// --thetas-mu0 --thetas-mu --mu-frictional, study-aware (all incline ones
 // prefixed --incline-, beside the shear sweep's options), and --cache unless
 // cache_option is false (a driver that also runs shear sweeps shares theirs).
 void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_option = true);
 
 // After cli.parse(): seed, threads (resolve_threads) and quiet from the
-// common options; checks every point (check_incline_point).
-void finish_incline_sweep_options(const CommonOptions& common, InclineSweepSettings& s);
+// common options; the friction options given (a --mu-frictional also
+// renames that friction in `densities`, the shear sweep of a
+// cross-geometry figure); checks every point (check_incline_point).
+void finish_incline_sweep_options(const CommonOptions& common, InclineSweepSettings& s,
+                                  std::vector<FrictionPoints>* densities = nullptr);
 
-// The points of one friction (mu = 0 or mu_frictional), in angle order.
-std::vector<InclinePoint> angle_sweep(const InclineSweepSettings& s, bool frictional);
+// The points of friction coefficient mu, in the list's order (none if the
+// sweep has no such friction).
+std::vector<InclinePoint> angle_sweep(const InclineSweepSettings& s, double mu);
 
 // The angle sweep of one friction, run in parallel with its cache.
-InclineSweepOutcome run_incline_sweep(const InclineSweepSettings& s, bool frictional);
+InclineSweepOutcome run_incline_sweep(const InclineSweepSettings& s, double mu);
 
 }  // namespace cdrheo::app

@@ -14,18 +14,27 @@ namespace cdrheo::app {
 
 struct CrossGeometrySettings {
   SweepSettings shear;
-  InclineSweepSettings incline;  // shares the shear sweep's --cache
-  bool frictional = false;       // also the mu = 0.4 sweeps of both geometries
+  InclineSweepSettings incline;   // shares the shear sweep's --cache
+  bool frictionless_only = false;  // run only the mu = 0 sweeps (figure 9)
+};
+
+// Both geometries' sweeps of one friction coefficient (either may be empty:
+// the study gives that friction densities, angles or both).
+struct FrictionRuns {
+  double mu = 0;
+  SweepOutcome shear;
+  InclineSweepOutcome incline;
 };
 
 struct CrossGeometryRuns {
-  SweepOutcome shear_mu0, shear_muf;
-  InclineSweepOutcome incline_mu0, incline_muf;
+  std::vector<FrictionRuns> frictions;  // the shear sweep's order, then incline-only ones
+  const FrictionRuns* at(double mu) const;  // nullptr if not run
+  FrictionRuns* at(double mu);
 };
 
 // Shear sweep options (--N --strain ... --cache) and the incline sweep's.
 void add_cross_geometry_options(Cli& cli, CrossGeometrySettings& s);
-// After cli.parse().
+// After cli.parse(): the friction options, one cache, frictionless_only.
 void finish_cross_geometry_options(const CommonOptions& common, CrossGeometrySettings& s);
 // One line of inputs for the golden header.
 std::string describe_inputs(const CrossGeometrySettings& s);

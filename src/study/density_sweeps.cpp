@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cli/not_drawn.hpp"
 #include "study/cache_option.hpp"
 #include "study/presets.hpp"
 #include "base/error.hpp"
@@ -17,32 +18,41 @@ void add_sweep_options(Cli& cli, SweepSettings& s) {
   cli.add_count("--max-sweeps", s.base.shear.max_sweeps, 1, "NLGS sweep cap per step");
   cli.add_range("--relax", s.base.shear.relax, 0.0, 2.0, "NLGS over-relaxation factor", "dimensionless", true, true);
   add_cache_option(cli, s.cache_dir);
-  on_study(cli, [&s](const Study& st) { apply_sweep_preset(st, s); });
+  on_study(cli, [&s, figure = figure_key(cli.program())](const Study& st) { apply_sweep_preset(st, s, figure); });
 }
 
-std::vector<ShearPoint> density_sweep(const SweepSettings& s, bool frictional) {
+std::vector<ShearPoint> density_sweep(const SweepSettings& s, double mu) {
   std::vector<ShearPoint> pts;
-  for (double nu : frictional ? s.nu_frictional : s.nu_frictionless) {
+  const FrictionPoints* f = find_friction(s.frictions, mu);
+  for (double nu : f ? f->values : std::vector<double>{}) {
     ShearPoint p = s.base;
     p.nu = nu;
-    p.shear.mu = frictional ? s.mu_frictional : 0.0;
+    p.shear.mu = mu;
     if (p.avg_from >= p.strain) throw Error("--avg-from must be below --strain");
     pts.push_back(p);
   }
   return pts;
 }
 
-DensitySweeps run_density_sweeps(const SweepSettings& s, bool frictional, const SweepOptions& opt) {
-  std::vector<ShearPoint> pts = density_sweep(s, false);
-  const std::size_t n0 = pts.size();
-  if (frictional) {
-    const auto f = density_sweep(s, true);
-    pts.insert(pts.end(), f.begin(), f.end());
-  }
+const SweepOutcome* DensitySweeps::at(double mu) const {
+  for (const auto& f : sweeps)
+    if (f.mu == mu) return &f.outcome;
+  return nullptr;
+}
+
+DensitySweeps run_density_sweeps(const SweepSettings& s, const SweepOptions& opt) {
+  std::vector<ShearPoint> pts;
+  std::vector<std::size_t> of;  // friction index of each point
+  for (std::size_t i = 0; i < s.frictions.size(); ++i)
+    for (const ShearPoint& p : density_sweep(s, s.frictions[i].mu)) {
+      pts.push_back(p);
+      of.push_back(i);
+    }
   SweepOutcome all = run_sweep(pts, opt);
   DensitySweeps d;
+  for (const auto& f : s.frictions) d.sweeps.push_back({f.mu, {}});
   for (std::size_t k = 0; k < pts.size(); ++k) {
-    SweepOutcome& o = k < n0 ? d.mu0 : d.muf;
+    SweepOutcome& o = d.sweeps[of[k]].outcome;
     o.results.push_back(std::move(all.results[k]));
     o.failed.push_back(all.failed[k]);
   }
@@ -51,9 +61,9 @@ DensitySweeps run_density_sweeps(const SweepSettings& s, bool frictional, const 
   return d;
 }
 
-ShearPoint sweep_point_at(const SweepSettings& s, bool frictional, double nu) {
-  const auto pts = density_sweep(s, frictional);
-  if (pts.empty()) throw Error("the sweep has no points");
+ShearPoint sweep_point_at(const SweepSettings& s, double nu) {
+  const auto pts = s.frictions.empty() ? std::vector<ShearPoint>{} : density_sweep(s, s.frictions.front().mu);
+  if (pts.empty()) throw NotDrawn("the study gives this figure no shear densities");
   const ShearPoint* best = &pts.front();
   for (const auto& p : pts)
     if (std::abs(p.nu - nu) < std::abs(best->nu - nu)) best = &p;

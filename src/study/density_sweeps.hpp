@@ -10,35 +10,44 @@
 #include "store/point_cache.hpp"
 #include "run/shear_point.hpp"
 #include "store/shear_sweep.hpp"
+#include "study/friction_points.hpp"
 
 namespace cdrheo::app {
 
 struct SweepSettings {
-  ShearPoint base;                    // N, strain, window, dstrain, tol, ... (nu, mu set per point)
-  std::vector<double> nu_frictionless, nu_frictional;
-  double mu_frictional = 0.4;
+  ShearPoint base;                      // N, strain, window, dstrain, tol, ... (nu, mu set per point)
+  std::vector<FrictionPoints> frictions;  // packing fractions per friction coefficient, the study's order
   std::string cache_dir = kDefaultCacheDir;
 };
 
-// --N --strain --avg-from --dstrain --tol --max-sweeps --cache, preset-aware.
+// --N --strain --avg-from --dstrain --tol --max-sweeps --cache, study-aware
+// (the frictions of the study that the driver's figure draws).
 void add_sweep_options(Cli& cli, SweepSettings& s);
 
-// The points of one friction coefficient (mu = 0 or the frictional one).
-std::vector<ShearPoint> density_sweep(const SweepSettings& s, bool frictional);
+// The points of friction coefficient mu (none if the sweep has no such friction).
+std::vector<ShearPoint> density_sweep(const SweepSettings& s, double mu);
 
-// The mu = 0 sweep and, if frictional, the frictional one, run as one list
-// so the threads share all their points; failed points keep their reasons.
-struct DensitySweeps {
-  SweepOutcome mu0, muf;  // muf empty unless frictional
-  int computed = 0, cached = 0;
+// The sweep of one friction coefficient.
+struct FrictionSweep {
+  double mu = 0;
+  SweepOutcome outcome;
 };
-DensitySweeps run_density_sweeps(const SweepSettings& s, bool frictional, const SweepOptions& opt);
+
+// Every friction's sweep, run as one list so the threads share all their
+// points; failed points keep their reasons.
+struct DensitySweeps {
+  std::vector<FrictionSweep> sweeps;  // in the order of s.frictions
+  int computed = 0, cached = 0;
+  const SweepOutcome* at(double mu) const;  // nullptr if not run
+};
+DensitySweeps run_density_sweeps(const SweepSettings& s, const SweepOptions& opt);
 
 // How a driver runs sweep points: in the cache folder, on the threads of
 // --threads, quiet with --quiet, `label` naming the progress lines.
 SweepOptions sweep_run_options(const SweepSettings& s, const CommonOptions& common, const std::string& label);
 
-// The sweep point closest to nu (for figures that show one point of it).
-ShearPoint sweep_point_at(const SweepSettings& s, bool frictional, double nu);
+// The point of the first friction's sweep closest to nu (for figures that
+// show one point of one sweep).
+ShearPoint sweep_point_at(const SweepSettings& s, double nu);
 
 }  // namespace cdrheo::app

@@ -6,7 +6,7 @@ namespace cdrheo::app {
 
 namespace {
 
-std::string join_angles(const std::vector<double>& v) {
+std::string join_values(const std::vector<double>& v) {
   std::string s;
   for (double x : v) {
     char b[32];
@@ -16,10 +16,14 @@ std::string join_angles(const std::vector<double>& v) {
   return s;
 }
 
-const std::vector<double> kNone;
-
-const std::vector<double>& densities(const StudyFriction* f) { return f ? f->densities : kNone; }
-const std::vector<double>& angles(const StudyFriction* f) { return f ? f->angles : kNone; }
+// The figure's frictions with a non-empty list (densities or angles).
+std::vector<FrictionPoints> points_of(const Study& s, const std::string& figure,
+                                      std::vector<double> StudyFriction::*values) {
+  std::vector<FrictionPoints> out;
+  for (const StudyFriction* f : s.frictions_for(figure))
+    if (!(f->*values).empty()) out.push_back({f->mu, f->*values});
+  return out;
+}
 
 }  // namespace
 
@@ -43,7 +47,7 @@ void apply_shear_preset(const Study& s, ShearPoint& pt) {
   pt.avg_from = s.single.avg_from;
 }
 
-void apply_sweep_preset(const Study& s, SweepSettings& sw) {
+void apply_sweep_preset(const Study& s, SweepSettings& sw, const std::string& figure) {
   apply_shear_numerics(s, sw.base.shear);
   sw.base.material = s.material;
   sw.base.energy = false;  // the sweeps need stresses and T, not the energy ledger
@@ -52,9 +56,7 @@ void apply_sweep_preset(const Study& s, SweepSettings& sw) {
   sw.base.avg_from = s.density.avg_from;
   sw.base.sample_every = s.density.sample_every;
   sw.base.snapshots = s.density.snapshots;
-  sw.nu_frictionless = densities(s.frictionless());
-  sw.nu_frictional = densities(s.frictional());
-  if (s.frictional()) sw.mu_frictional = s.frictional()->mu;
+  sw.frictions = points_of(s, figure, &StudyFriction::densities);
 }
 
 // ---- Incline -----------------------------------------------------------------
@@ -64,15 +66,20 @@ void apply_incline_preset(const Study& s, InclinePoint& pt) {
   pt.material = s.material;
 }
 
-void apply_incline_sweep_preset(const Study& s, InclineSweepSettings& sw) {
+void apply_incline_sweep_preset(const Study& s, InclineSweepSettings& sw, const std::string& figure) {
   apply_incline_preset(s, sw.base);
   sw.base.t_avg = s.angle.t_avg;
   sw.base.t_max = s.angle.t_max;
-  sw.theta_frictionless = angles(s.frictionless());
-  sw.theta_frictional = angles(s.frictional());
-  if (s.frictional()) sw.mu_frictional = s.frictional()->mu;
-  sw.thetas_mu0_text = join_angles(sw.theta_frictionless);
-  sw.thetas_mu_text = join_angles(sw.theta_frictional);
+  sw.frictions = points_of(s, figure, &StudyFriction::angles);
+  // The defaults of --thetas-mu0, --thetas-mu and --mu-frictional.
+  const FrictionPoints* f0 = find_friction(sw.frictions, 0.0);
+  sw.thetas_mu0_text = f0 ? join_values(f0->values) : "";
+  std::vector<const StudyFriction*> frictional;
+  for (const StudyFriction* f : s.frictions_for(figure))
+    if (f->mu > 0) frictional.push_back(f);
+  sw.mu_frictional = frictional.size() == 1 ? frictional[0]->mu : 0.0;
+  sw.thetas_mu_text = frictional.size() == 1 ? join_values(frictional[0]->angles) : "";
+  sw.study_defaults = {sw.thetas_mu0_text, sw.thetas_mu_text, sw.mu_frictional};
 }
 
 }  // namespace cdrheo::app

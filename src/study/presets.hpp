@@ -18,14 +18,14 @@ void apply_shear_numerics(const Study& s, ShearParams& shear);
 void apply_shear_preset(const Study& s, ShearPoint& pt);
 
 // Density sweeps: [density_sweep], [shear], [material] and the densities
-// of the frictionless and the frictional [[friction]] entries.
-void apply_sweep_preset(const Study& s, SweepSettings& sw);
+// of every [[friction]] entry that figure ("fig06", or "": all) draws.
+void apply_sweep_preset(const Study& s, SweepSettings& sw, const std::string& figure);
 
 // The incline run of figures 2 and 8: [incline], [material].
 void apply_incline_preset(const Study& s, InclinePoint& pt);
 
 // Angle sweeps: [incline] with the windows of [angle_sweep], and the angles
-// of the frictionless and the frictional [[friction]] entries.
-void apply_incline_sweep_preset(const Study& s, InclineSweepSettings& sw);
+// of every [[friction]] entry that figure draws.
+void apply_incline_sweep_preset(const Study& s, InclineSweepSettings& sw, const std::string& figure);
 
 }  // namespace cdrheo::app

@@ -1,5 +1,6 @@
 #include "study/study.hpp"
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -10,16 +11,23 @@ namespace cdrheo::app {
 
 Study read_study(const std::string& file);  // study/study_file.cpp
 
-const StudyFriction* Study::frictionless() const {
+const std::vector<std::string> kFiguresWithFrictions = {"fig01", "fig03", "fig06", "fig07",
+                                                         "fig10", "fig12", "fig13", "fig14"};
+
+std::vector<const StudyFriction*> Study::frictions_for(const std::string& figure) const {
+  const FigureFrictions* chosen = nullptr;
+  for (const auto& f : figure_frictions)
+    if (f.figure == figure) chosen = &f;
+  std::vector<const StudyFriction*> out;
   for (const auto& f : frictions)
-    if (f.mu == 0) return &f;
-  return nullptr;
+    if (!chosen || std::find(chosen->mus.begin(), chosen->mus.end(), f.mu) != chosen->mus.end()) out.push_back(&f);
+  return out;
 }
 
-const StudyFriction* Study::frictional() const {
-  for (const auto& f : frictions)
-    if (f.mu > 0) return &f;
-  return nullptr;
+std::string figure_key(const std::string& program) {
+  const std::string k = program.substr(0, 5);
+  return std::find(kFiguresWithFrictions.begin(), kFiguresWithFrictions.end(), k) != kFiguresWithFrictions.end() ? k
+                                                                                                                 : "";
 }
 
 std::string studies_dir() { return CDRHEO_STUDY_DIR; }

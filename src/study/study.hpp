@@ -51,12 +51,25 @@ struct Study {
     double t_avg = 0, t_max = 0;
   } angle;
   std::vector<StudyFriction> frictions;  // in the file's order
+  // [figures]: which frictions a figure draws where not every entry's
+  // (the paper's figures 6 and 7 are frictionless), e.g. fig06 = [0].
+  struct FigureFrictions {
+    std::string figure;  // "fig06"
+    std::vector<double> mus;
+    std::string at;  // "file:line", for messages
+  };
+  std::vector<FigureFrictions> figure_frictions;
 
-  // The friction coefficient 0 entry, and the frictional one the figures
-  // draw beside it; nullptr if the study has none.
-  const StudyFriction* frictionless() const;
-  const StudyFriction* frictional() const;
+  // The entries figure ("fig06"; "" or a program that is no figure: all)
+  // draws, in the file's order.
+  std::vector<const StudyFriction*> frictions_for(const std::string& figure) const;
 };
+
+// The figures whose frictions [figures] may choose.
+extern const std::vector<std::string> kFiguresWithFrictions;
+
+// "fig06" for the program "fig06_scaledlevspacking", "" for any other.
+std::string figure_key(const std::string& program);
 
 // The shipped studies' folder (studies/ of the source tree).
 std::string studies_dir();

@@ -146,6 +146,7 @@ void refuse_unknown(const toml::table& t, const std::string& file) {
   top.insert(top.end(), k.sections.begin(), k.sections.end());
   top.push_back("extends");
   top.push_back("friction");
+  top.push_back("figures");
   for (auto&& [key, node] : t) {
     const std::string name(key.str());
     if (std::find(top.begin(), top.end(), name) == top.end())
@@ -217,6 +218,34 @@ std::vector<StudyFriction> read_frictions(const toml::node& n, const std::string
   return out;
 }
 
+// [figures]: figure = [frictions it draws]; each friction checked against
+// the [[friction]] entries once the whole study is read (check_whole).
+std::vector<Study::FigureFrictions> read_figures(const toml::node& n, const std::string& file) {
+  const toml::table* t = n.as_table();
+  if (!t) throw Error(where(file, n) + ": figures must be a table ([figures])");
+  std::vector<Study::FigureFrictions> out;
+  const auto& known = kFiguresWithFrictions;
+  for (auto&& [key, node] : *t) {
+    const std::string name(key.str());
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      throw Error(where(file, node) + ": unknown key 'figures." + name + "' (did you mean 'figures." +
+                  nearest(name, known) + "'?)");
+    Study::FigureFrictions f;
+    f.figure = name;
+    f.at = where(file, node);
+    const toml::array* a = node.as_array();
+    if (!a) throw Error(where(file, node) + ": figures." + name + " must be a list of friction coefficients");
+    if (a->empty()) throw Error(where(file, node) + ": figures." + name + " is empty (leave it out to draw every friction)");
+    for (const toml::node& e : *a) {
+      if (!e.is_floating_point() && !e.is_integer())
+        throw Error(where(file, e) + ": figures." + name + " must hold numbers only");
+      f.mus.push_back(e.is_integer() ? static_cast<double>(e.as_integer()->get()) : e.as_floating_point()->get());
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
 std::string slurp(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error("cannot read the study file '" + file + "': " + (fs::exists(file) ? "not readable" : "no such file"));
@@ -249,8 +278,10 @@ void read_into(const std::string& file, Study& s, std::set<std::string>& set, in
   study_keys(r, s);
   if (const toml::node* f = t["friction"].node()) {
     s.frictions = read_frictions(*f, file);
+    s.figure_frictions.clear();  // they named the frictions replaced here
     set.insert("friction");
   }
+  if (const toml::node* f = t["figures"].node()) s.figure_frictions = read_figures(*f, file);
 }
 
 void check_whole(const Study& s, const std::set<std::string>& set) {
@@ -266,12 +297,11 @@ void check_whole(const Study& s, const std::set<std::string>& set) {
     throw Error(s.file + ": single_shear.avg_from must be below single_shear.strain");
   if (!(s.density.avg_from < s.density.strain))
     throw Error(s.file + ": density_sweep.avg_from must be below density_sweep.strain");
-  if (!s.frictionless())
-    throw Error(s.file + ": the figures need a [[friction]] entry with mu = 0 (figure 9 and the alpha fit are mu = 0 figures)");
-  int frictional = 0;
-  for (const auto& f : s.frictions) frictional += f.mu > 0;
-  if (frictional > 1)
-    throw Error(s.file + ": more than one frictional [[friction]] entry: the figures draw mu = 0 and one other");
+  for (const auto& f : s.figure_frictions)
+    for (double mu : f.mus)
+      if (std::none_of(s.frictions.begin(), s.frictions.end(), [mu](const StudyFriction& e) { return e.mu == mu; }))
+        throw Error(f.at + ": figures." + f.figure + " names mu = " + fmt("%g", mu) +
+                    ", which no [[friction]] entry has");
   try {
     InclinePoint p = s.incline;
     check_incline_point(p);

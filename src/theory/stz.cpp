@@ -372,7 +372,8 @@ Raw inner_fit(const StzData& d, const std::vector<double>& sigma, const Raw& sta
   gsl_matrix_free(C);
   gsl_vector_free(x0);
   gsl_multifit_nlinear_free(w);
-  if (status != GSL_SUCCESS) throw Error(std::string("STZ fit did not converge (") + gsl_strerror(status) + ")");
+  if (status != GSL_SUCCESS)
+    throw StzFitFailed(std::string("STZ fit did not converge (") + gsl_strerror(status) + ")");
   return p;
 }
 

@@ -12,7 +12,16 @@
 #include <array>
 #include <vector>
 
+#include "base/error.hpp"
+
 namespace cdrheo::theory {
+
+// The least-squares fit found no minimum (a sweep the STZ relation cannot
+// describe, or too few points): a result to report, not a broken run.
+class StzFitFailed : public Error {
+ public:
+  using Error::Error;
+};
 
 struct StzParams {
   double A = 1, kappa = 1, zeta = 1;

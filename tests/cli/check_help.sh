@@ -4,14 +4,14 @@
 # that takes --preset must also list the common options --preset --out
 # --seed --threads --quiet; the others (report, layout check, golden_compare)
 # need no preset or seed. The tools that write only the point cache
-# (cache_points, shear_sweep_point) list all of them but --out, which they
+# (cache_points) list all of them but --out, which they
 # must not offer (it would be ignored); the single-run incline programs
 # (figures 2 and 8, incline_precision) run serially: all of them but --threads, which they must not offer.
 # Usage: tests/cli/check_help.sh BUILD_DIR
 set -uo pipefail
 build=${1:?build dir}
 common=(--preset --out --seed --threads --quiet)
-cache_only=" cache_points shear_sweep_point "
+cache_only=" cache_points "
 serial=" fig02_toruspic fig08_inclineprofs incline_precision "
 fail=0 n=0
 while read -r exe; do

@@ -21,6 +21,7 @@
 #include "run/incline_messages.hpp"
 #include "study/cross_geometry_sweeps.hpp"
 #include "study/incline_options.hpp"
+#include "test_files.hpp"
 
 namespace {
 
@@ -91,16 +92,49 @@ TEST(HouseOptions, OneFrictionalMuForBothGeometries) {
   Cli cli("prog", "", a.argc(), a.argv());
   auto& common = cli.common();
   cdrheo::app::CrossGeometrySettings s;
-  s.frictional = true;
   cdrheo::app::add_cross_geometry_options(cli, s);
   cli.parse();
   cdrheo::app::finish_cross_geometry_options(common, s);
-  for (const auto& p : cdrheo::app::density_sweep(s.shear, true)) EXPECT_EQ(p.shear.mu, 0.3);
-  for (const auto& p : cdrheo::app::angle_sweep(s.incline, true)) EXPECT_EQ(p.incline.mu, 0.3);
-  for (const auto& p : cdrheo::app::density_sweep(s.shear, false)) EXPECT_EQ(p.shear.mu, 0.0);
-  EXPECT_EQ(cdrheo::app::friction_tag(s.shear.mu_frictional), "mu0.3");
+  EXPECT_TRUE(cdrheo::app::density_sweep(s.shear, 0.4).empty());
+  EXPECT_TRUE(cdrheo::app::angle_sweep(s.incline, 0.4).empty());
+  ASSERT_FALSE(cdrheo::app::density_sweep(s.shear, 0.3).empty());
+  ASSERT_FALSE(cdrheo::app::angle_sweep(s.incline, 0.3).empty());
+  for (const auto& p : cdrheo::app::density_sweep(s.shear, 0.3)) EXPECT_EQ(p.shear.mu, 0.3);
+  for (const auto& p : cdrheo::app::angle_sweep(s.incline, 0.3)) EXPECT_EQ(p.incline.mu, 0.3);
+  for (const auto& p : cdrheo::app::density_sweep(s.shear, 0.0)) EXPECT_EQ(p.shear.mu, 0.0);
+  EXPECT_EQ(cdrheo::app::friction_tag(s.incline.frictions.back().mu), "mu0.3");
   EXPECT_EQ(cdrheo::app::friction_tag(0.4), "mu0.4");
   EXPECT_EQ(cdrheo::app::friction_tag(0.0), "mu0");
+}
+
+// --mu-frictional and --thetas-mu name the study's one frictional entry: a
+// study with two (or none) refuses them instead of guessing.
+TEST(HouseOptions, FrictionOptionsNeedOneFrictionalEntry) {
+  const std::string file = cdrheo::test_files::fresh_temp_dir("two-frictions").string() + "/two.toml";
+  {
+    std::ofstream f(file);
+    f << "extends = \"quick\"\nname = \"two\"\n[[friction]]\nmu = 0.2\ndensities = [0.7]\nangles = [22]\n"
+         "[[friction]]\nmu = 0.8\ndensities = [0.7]\nangles = [30]\n";
+  }
+  for (const char* opt : {"--mu-frictional", "--thetas-mu"}) {
+    Argv a({"--study", file.c_str(), opt, "0.3"});
+    Cli cli("prog", "", a.argc(), a.argv());
+    auto& common = cli.common();
+    cdrheo::app::CrossGeometrySettings s;
+    cdrheo::app::add_cross_geometry_options(cli, s);
+    cli.parse();
+    EXPECT_THROW(cdrheo::app::finish_cross_geometry_options(common, s), cdrheo::Error) << opt;
+  }
+  Argv a({"--study", file.c_str()});
+  Cli cli("prog", "", a.argc(), a.argv());
+  auto& common = cli.common();
+  cdrheo::app::CrossGeometrySettings s;
+  cdrheo::app::add_cross_geometry_options(cli, s);
+  cli.parse();
+  cdrheo::app::finish_cross_geometry_options(common, s);
+  ASSERT_EQ(s.shear.frictions.size(), 2u);
+  EXPECT_EQ(s.shear.frictions[1].mu, 0.8);
+  EXPECT_EQ(cdrheo::app::angle_sweep(s.incline, 0.8).at(0).incline.theta_deg, 30);
 }
 
 // A drifting verdict is taken over [t_steady, t_steady + t_avg]: t_max

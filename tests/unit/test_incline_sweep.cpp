@@ -30,15 +30,14 @@ fs::path fresh_dir(const std::string& name) { return cdrheo::test_files::fresh_t
 // points that still go through deposition, tilt and the verdict.
 app::InclineSweepSettings small_sweep(const fs::path& cache, unsigned threads) {
   app::InclineSweepSettings s;
-  app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s);
+  app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s, "");
   s.base.pile.Lx_D = 6;
   s.base.pile.H_D = 6;
   s.base.bulk_margin_D = 1;
   s.base.t_min = 5;
   s.base.t_avg = 20;
   s.base.t_max = 40;
-  s.theta_frictionless = {3};
-  s.theta_frictional = {5};
+  s.frictions = {{0.0, {3}}, {0.4, {5}}};
   s.cache_dir = cache.string();
   s.threads = threads;
   s.quiet = true;
@@ -69,8 +68,8 @@ void expect_same(const app::InclineSweepPoint& a, const app::InclineSweepPoint& 
 TEST(InclineSweep, PilesBelowReposeAreReportedStopped) {
   const fs::path dir = fresh_dir("stop");
   const auto s = small_sweep(dir, 1);
-  for (bool frictional : {false, true}) {
-    const auto o = app::run_incline_sweep(s, frictional);
+  for (double mu : {0.0, 0.4}) {
+    const auto o = app::run_incline_sweep(s, mu);
     ASSERT_EQ(o.points.size(), 1u);
     EXPECT_EQ(o.points[0].status, app::FlowStatus::stopped) << o.points[0].message;
     EXPECT_TRUE(o.points[0].bulk.empty());
@@ -87,8 +86,8 @@ TEST(InclineSweep, CachedAndThreadCountIndependent) {
   const fs::path a = fresh_dir("a"), b = fresh_dir("b");
   auto s1 = small_sweep(a, 1), s2 = small_sweep(b, 2);
   const auto pts = [&] {
-    auto p = app::angle_sweep(s1, false);
-    const auto f = app::angle_sweep(s1, true);
+    auto p = app::angle_sweep(s1, 0.0);
+    const auto f = app::angle_sweep(s1, 0.4);
     p.insert(p.end(), f.begin(), f.end());
     return p;
   }();
@@ -106,7 +105,7 @@ TEST(InclineSweep, CachedAndThreadCountIndependent) {
   }
   // Another input is another file.
   s1.base.t_avg = 24;
-  EXPECT_NE(app::run_incline_points(app::angle_sweep(s1, false), {s1.cache_dir, s1.threads, s1.quiet, "t"}).points[0].cache_file,
+  EXPECT_NE(app::run_incline_points(app::angle_sweep(s1, 0.0), {s1.cache_dir, s1.threads, s1.quiet, "t"}).points[0].cache_file,
             first.points[0].cache_file);
   fs::remove_all(a);
   fs::remove_all(b);
@@ -116,15 +115,15 @@ TEST(InclineSweep, BadAngleListsAreErrors) {
   app::CommonOptions common;
   for (const char* bad : {"abc", "12,", "12;14", "0", "90", "nan", "-5", "12x"}) {
     app::InclineSweepSettings s;
-    app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s);
+    app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s, "");
     s.thetas_mu0_text = bad;
     EXPECT_THROW(app::finish_incline_sweep_options(common, s), cdrheo::Error) << bad;
   }
   app::InclineSweepSettings s;
-  app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s);
+  app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s, "");
   s.thetas_mu0_text = "8, 12,16";
   app::finish_incline_sweep_options(common, s);
-  EXPECT_EQ(s.theta_frictionless, (std::vector<double>{8, 12, 16}));
+  EXPECT_EQ(app::find_friction(s.frictions, 0.0)->values, (std::vector<double>{8, 12, 16}));
 }
 
 // A steady flow whose solver hit the sweep cap on 1.5% of the steps (as the
