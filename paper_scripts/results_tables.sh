@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # Markdown tables of the steady state points of a finished `make figures`
-# run, for README's "Results" section: every shear point (both frictions)
-# and every incline angle, read from figure 10's tables (it holds all four
-# sweeps). Values carry their block-averaging standard error, rounded to two
+# run, for docs/results.md: every shear point and every incline angle of
+# every friction of the study, read from figure 10's tables (it holds all
+# the sweeps). Values carry their block-averaging standard error, rounded to two
 # significant digits. Copying numbers by hand is what this avoids.
 # Usage: results_tables.sh [OUT_DIR]   (default out)
 set -euo pipefail
 out=${1:-out}
 dir="$out/fig10_lemoney"
-for f in shear_mu0 shear_mu0.4 incline_mu0 incline_mu0.4; do
-  [ -f "$dir/$f.dat" ] || { echo "results_tables: $dir/$f.dat is missing (run make figures first)" >&2; exit 1; }
-done
+# One table per friction tag (mu0, mu0.4, ...: the values run).
+tags() { (cd "$dir" 2> /dev/null && ls "$1"_mu*.dat 2> /dev/null | sed "s/^$1_\(mu.*\)[.]dat$/\1/" | sort -t u -k2 -g); }
+[ -n "$(tags shear)$(tags incline)" ] ||
+  { echo "results_tables: $dir holds no shear_mu*.dat or incline_mu*.dat (run make figures first)" >&2; exit 1; }
 
 # Shared awk: columns by the header's names, value +- error formatting.
 read -r -d '' lib <<'AWK' || true
@@ -29,7 +30,8 @@ AWK
 
 echo "| μ | ν | p/γ̇² | σ/p | T/γ̇² | N1 | γ̇/√T | T/p | α | I | sweeps/step |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|"
-for f in shear_mu0 shear_mu0.4; do
+for t in $(tags shear); do
+  f=shear_$t
   awk "$lib"'
   { printf "| %g | %.3f%s | %s | %s | %s | %s | %s | %s | %s | %s | %.1f |\n", c("mu"), c("nu"), (c("trusted") == 1 ? "" : " (untrusted)"),
       pm(c("p_over_gd2"), c("p_over_gd2_err")), pm(c("sigma_over_p"), c("sigma_over_p_err")),
@@ -41,7 +43,8 @@ done | sort -t'|' -k2,2g -k3,3g
 echo
 echo "| μ | θ (°) | flow | ν (bulk) | σ/p | tan θ | γ̇/√T | T/p | steady after | sweeps/step |"
 echo "|---|---|---|---|---|---|---|---|---|---|"
-for f in incline_mu0 incline_mu0.4; do
+for t in $(tags incline); do
+  f=incline_$t
   awk "$lib"'
   BEGIN { split("failed steady stopped creeping accelerating decelerating drifting", name, " ") }
   { s = name[c("status") + 2] (c("status") == 0 && c("trusted") != 1 ? " (untrusted)" : "")
@@ -60,11 +63,11 @@ if [ -f "$f13" ]; then
       pm(c("a"), c("a_err")), pm(c("b"), c("b_err")), c("chi2"), c("dof") }' "$f13"
 fi
 dir14="$out/fig14_money"
-if [ -f "$dir14/fit_mu0.dat" ]; then
+if [ -n "$(dir=$dir14 tags fit)" ]; then
   echo
   echo "| μ | A | κ | ζ (1/ζ) | χ²/dof | σ/p at γ̇/√T = 0.5 | θ* predicted | incline: stops / flows | incline RMS residual |"
   echo "|---|---|---|---|---|---|---|---|---|"
-  for m in mu0 mu0.4; do
+  for m in $(dir=$dir14 tags fit); do
     [ -f "$dir14/fit_$m.dat" ] && [ -f "$dir14/incline_summary_$m.dat" ] || continue
     # The summary's one row first (kept in s[]), then the fit's row; each
     # file has its own header, so the column map is reset per file.

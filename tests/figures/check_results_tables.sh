@@ -37,7 +37,7 @@ got_stz=$(grep -cE '^\| (0|0\.4) \| [0-9.]+ ± [0-9.]+ \| [0-9.]+ ± [0-9.]+ \| 
 [ "$got_stz" = "$want_stz" ] || { echo "STZ rows: $got_stz, fits: $want_stz"; fail=1; }
 empty=$(mktemp -d)
 if msg=$(bash "$script" "$empty" 2>&1); then echo "no error for a folder without figure 10"; fail=1; fi
-grep -q 'fig10_lemoney/shear_mu0.dat is missing' <<<"$msg" || { echo "unexpected message: $msg"; fail=1; }
+grep -q 'fig10_lemoney holds no shear_mu\*.dat or incline_mu\*.dat' <<<"$msg" || { echo "unexpected message: $msg"; fail=1; }
 rmdir "$empty"
 [ $fail = 0 ] && echo "results_tables: $got_shear shear rows, $got_incline incline rows ($steady steady), $got_stz STZ rows: ok"
 exit $fail
