@@ -92,8 +92,9 @@ endif()
 # 4 with one "not drawn" line naming why, before any run.
 if(CDRHEO_BASH AND TARGET fig09_matchincdensity)
   add_test(NAME study_not_drawn
-           COMMAND ${CDRHEO_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/studies/check_not_drawn.sh
-                   $<TARGET_FILE:fig09_matchincdensity> ${CMAKE_SOURCE_DIR}/studies/examples/friction.toml)
+           COMMAND ${CDRHEO_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/studies/check_bad_study.sh
+                   $<TARGET_FILE:fig09_matchincdensity> ${CMAKE_SOURCE_DIR}/studies/examples/friction.toml
+                   "^fig09_matchincdensity: not drawn: .*mu = 0" 4)
   set_tests_properties(study_not_drawn PROPERTIES LABELS cli TIMEOUT 120)
 endif()
 

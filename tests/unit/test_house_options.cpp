@@ -87,14 +87,22 @@ TEST(HouseOptions, ARemovedOptionIsUnknownAndLeavesTheOthersIntact) {
   EXPECT_THROW(cli2.remove("--nothing"), std::logic_error);
 }
 
-TEST(HouseOptions, OneFrictionalMuForBothGeometries) {
-  Argv a({"--mu-frictional", "0.3"});
+namespace {
+// The settings of a cross-geometry driver given these arguments.
+cdrheo::app::CrossGeometrySettings cross_geometry(std::vector<std::string> args) {
+  Argv a(std::move(args));
   Cli cli("prog", "", a.argc(), a.argv());
   auto& common = cli.common();
   cdrheo::app::CrossGeometrySettings s;
   cdrheo::app::add_cross_geometry_options(cli, s);
   cli.parse();
   cdrheo::app::finish_cross_geometry_options(common, s);
+  return s;
+}
+}  // namespace
+
+TEST(HouseOptions, OneFrictionalMuForBothGeometries) {
+  const auto s = cross_geometry({"--mu-frictional", "0.3"});
   EXPECT_TRUE(cdrheo::app::density_sweep(s.shear, 0.4).empty());
   EXPECT_TRUE(cdrheo::app::angle_sweep(s.incline, 0.4).empty());
   ASSERT_FALSE(cdrheo::app::density_sweep(s.shear, 0.3).empty());
@@ -116,22 +124,9 @@ TEST(HouseOptions, FrictionOptionsNeedOneFrictionalEntry) {
     f << "extends = \"quick\"\nname = \"two\"\n[[friction]]\nmu = 0.2\ndensities = [0.7]\nangles = [22]\n"
          "[[friction]]\nmu = 0.8\ndensities = [0.7]\nangles = [30]\n";
   }
-  for (const char* opt : {"--mu-frictional", "--thetas-mu"}) {
-    Argv a({"--study", file.c_str(), opt, "0.3"});
-    Cli cli("prog", "", a.argc(), a.argv());
-    auto& common = cli.common();
-    cdrheo::app::CrossGeometrySettings s;
-    cdrheo::app::add_cross_geometry_options(cli, s);
-    cli.parse();
-    EXPECT_THROW(cdrheo::app::finish_cross_geometry_options(common, s), cdrheo::Error) << opt;
-  }
-  Argv a({"--study", file.c_str()});
-  Cli cli("prog", "", a.argc(), a.argv());
-  auto& common = cli.common();
-  cdrheo::app::CrossGeometrySettings s;
-  cdrheo::app::add_cross_geometry_options(cli, s);
-  cli.parse();
-  cdrheo::app::finish_cross_geometry_options(common, s);
+  for (const char* opt : {"--mu-frictional", "--thetas-mu"})
+    EXPECT_THROW(cross_geometry({"--study", file, opt, "0.3"}), cdrheo::Error) << opt;
+  const auto s = cross_geometry({"--study", file});
   ASSERT_EQ(s.shear.frictions.size(), 2u);
   EXPECT_EQ(s.shear.frictions[1].mu, 0.8);
   EXPECT_EQ(cdrheo::app::angle_sweep(s.incline, 0.8).at(0).incline.theta_deg, 30);
