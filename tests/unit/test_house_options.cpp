@@ -210,3 +210,30 @@ TEST(HouseOutput, AbandonedStagingFoldersAreRemoved) {
   }
   fs::remove_all(dir);
 }
+
+// A second run that writes other files (another study's frictions) leaves
+// only its own: the first run's sweep_mu0.4.dat is gone, a file cdrheo did
+// not write stays.
+TEST(HouseOutput, FolderDropsFilesOfTheEarlierRunOnly) {
+  namespace fs = std::filesystem;
+  const fs::path dir = cdrheo::test_files::fresh_temp_dir("outputs-replaced");
+  std::ofstream(dir / "notes_of_the_user.txt") << "mine\n";
+  Argv a(std::vector<std::string>{"--out", dir.string(), "--no-plot", "--quiet"});
+  Cli cli("prog", "", a.argc(), a.argv());
+  cli.common();
+  cli.parse();
+  auto run = [&](std::vector<std::string> leaves) {
+    cdrheo::app::FigureOutput out(cli, "prog", "", "/nonexistent");
+    for (const auto& leaf : leaves) std::ofstream(out.file(leaf)) << leaf << "\n";
+    out.finish(0.0);
+  };
+  run({"sweep_mu0.dat", "sweep_mu0.4.dat"});
+  EXPECT_TRUE(fs::exists(dir / "sweep_mu0.4.dat"));
+  run({"sweep_mu0.2.dat"});
+  EXPECT_FALSE(fs::exists(dir / "sweep_mu0.dat"));
+  EXPECT_FALSE(fs::exists(dir / "sweep_mu0.4.dat"));
+  EXPECT_TRUE(fs::exists(dir / "sweep_mu0.2.dat"));
+  EXPECT_TRUE(fs::exists(dir / "golden_candidate.golden"));
+  EXPECT_TRUE(fs::exists(dir / "notes_of_the_user.txt"));
+  fs::remove_all(dir);
+}

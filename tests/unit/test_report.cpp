@@ -160,3 +160,22 @@ TEST(ReportFigureRun, LastRunFailedMarksTheFolderAndSkipsItsGolden) {
   EXPECT_EQ(run.golden.state, report::GoldenStatus::State::not_compared);
   fs::remove_all(root);
 }
+
+// A figure the study cannot make leaves only not_drawn.txt (make figures):
+// the folder is found, its reason read, its golden not compared.
+TEST(ReportFigureRun, NotDrawnIsReadAndNotCompared) {
+  const fs::path root = temp_file("not-drawn");
+  const fs::path dir = root / "fig09_sample", golden = root / "golden";
+  fs::create_directories(dir);
+  fs::create_directories(golden);
+  std::ofstream(golden / "fig09_sample.golden") << "# cdrheo golden file: fig09_sample\nx 1 0 0 exact\n";
+  std::ofstream(dir / report::kNotDrawnFile) << "figure 9 needs a mu = 0 friction\n";
+  const auto found = report::find_figure_folders(root);
+  ASSERT_EQ(found.size(), 1u);
+  const auto run = report::read_figure_run(found[0], golden);
+  ASSERT_EQ(run.not_drawn.size(), 1u);
+  EXPECT_EQ(run.not_drawn[0], "figure 9 needs a mu = 0 friction");
+  EXPECT_EQ(run.golden.state, report::GoldenStatus::State::not_compared);
+  EXPECT_FALSE(run.last_failure.has_value());
+  fs::remove_all(root);
+}
