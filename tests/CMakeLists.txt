@@ -98,6 +98,17 @@ if(CDRHEO_BASH AND TARGET fig09_matchincdensity)
   set_tests_properties(study_not_drawn PROPERTIES LABELS cli TIMEOUT 120)
 endif()
 
+# Figures 4, 5, 11 label their plots with the nu and mu run (plot_values.gp).
+if(CDRHEO_BASH)
+  foreach(fig fig04_scaledledata fig05_soverpandeoversqrtTvsshear fig11_alphavsshear)
+    if(TARGET ${fig})
+      add_test(NAME plot_values_${fig}
+               COMMAND ${CDRHEO_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_plot_values.sh $<TARGET_FILE:${fig}>)
+      set_tests_properties(plot_values_${fig} PROPERTIES LABELS cli TIMEOUT 120)
+    endif()
+  endforeach()
+endif()
+
 # Fast subset of the stability stress table (`make stress` runs the full one).
 if(TARGET shear_bench)
   add_test(NAME stress_fast COMMAND bash ${CMAKE_SOURCE_DIR}/bench/stress.sh ${CMAKE_BINARY_DIR} --fast)

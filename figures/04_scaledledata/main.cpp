@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
     std::snprintf(inputs, sizeof inputs, "N=%zu nu=%g mu=%g dstrain=%g tol=%g strain=%g gd=%g,%g", pt.n, pt.nu,
                   pt.shear.mu, pt.shear.dstrain, pt.shear.tol, pt.strain, gd_low, gd_high);
     app::FigureOutput out(cli, "fig04_scaledledata", inputs, CDRHEO_FIGURE_DIR);
+    out.plot_value("nu", pt.nu);
+    out.plot_value("mu", pt.shear.mu);
 
     app::ShearPoint lo = pt, hi = pt;
     lo.shear.gamma_dot = gd_low;

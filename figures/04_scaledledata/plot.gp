@@ -1,5 +1,6 @@
 # Figure 4: p/gd^2 versus strain for two shear rates, same axes (collapse).
 # Called by the driver: gnuplot -e "datadir='...'; outstem='...'" plot.gp
+load datadir.'/plot_values.gp'  # nu, mu: the values run
 low = datadir.'/low.dat'
 high = datadir.'/high.dat'
 stats low using 2 nooutput name 'L'
@@ -8,7 +9,7 @@ ymax = (L_max > H_max ? L_max : H_max) * 1.05
 do for [fmt in 'png pdf'] {
   if (fmt eq 'png') { set terminal pngcairo size 900,800 font 'Sans,12' } else { set terminal pdfcairo size 6in,5.3in font 'Sans,10' }
   set output outstem.'.'.fmt
-  set multiplot layout 2,1 title 'Simple shear, ν = 0.8, μ = 0: p/γ̇^2 collapses onto one curve'
+  set multiplot layout 2,1 title sprintf('Simple shear, ν = %g, μ = %g: p/γ̇^2 collapses onto one curve', nu, mu)
   set xrange [0:*]
   set yrange [0:ymax]
   set ylabel 'p γ̇^{-2}'

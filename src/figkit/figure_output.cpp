@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "io/gnuplot.hpp"
 #include "study/study.hpp"
 
@@ -131,6 +132,8 @@ void FigureOutput::golden_steady(const std::string& key, const measure::MeanErro
 
 void FigureOutput::not_drawn(const std::string& what) { not_drawn_.push_back(what); }
 
+void FigureOutput::plot_value(const std::string& name, double value) { plot_values_.emplace_back(name, value); }
+
 int FigureOutput::finish(double wall_seconds) {
   io::write_golden(file("golden_candidate.golden"), golden_);
   {
@@ -140,6 +143,10 @@ int FigureOutput::finish(double wall_seconds) {
   if (!not_drawn_.empty()) {
     std::ofstream t(file("not_drawn.txt"));
     for (const auto& w : not_drawn_) t << w << "\n";
+  }
+  if (!plot_values_.empty()) {
+    std::ofstream t(file("plot_values.gp"));
+    for (const auto& [k, v] : plot_values_) t << k << " = " << fmt("%.17g", v) << "\n";
   }
   replace_outputs(staging_, dir_);
   if (!no_plot_) {

@@ -46,12 +46,17 @@ class FigureOutput {
   // blocking to reach its plateau near jamming.
   void golden_steady(const std::string& key, const measure::MeanError& me);
 
+  // A value the plot labels itself with (the nu and mu run, ...): a line
+  // "name = value" of plot_values.gp, which plot.gp loads.
+  void plot_value(const std::string& name, double value);
+
   // A part of the figure the study's points cannot make (figure 13's
   // alpha(nu) fit without a mu = 0 sweep): a line of not_drawn.txt, which
   // the report lists.
   void not_drawn(const std::string& what);
 
-  // Writes golden_candidate.golden, timing.txt and not_drawn.txt, moves
+  // Writes golden_candidate.golden, timing.txt, not_drawn.txt and
+  // plot_values.gp, moves
   // every staged file into dir() and removes the files an earlier run wrote
   // there that this one did not (a friction the study no longer has: the
   // list is kept in dir()/.cdrheo_files), then runs <figure_dir>/plot.gp
@@ -65,6 +70,7 @@ class FigureOutput {
   bool no_plot_;
   io::GoldenFile golden_;
   std::vector<std::string> not_drawn_;
+  std::vector<std::pair<std::string, double>> plot_values_;
 };
 
 }  // namespace cdrheo::app

@@ -55,6 +55,8 @@ int run_single_shear_figure(Cli& cli, const SingleShearFigure& fig) {
       out.golden_exact(key, t.column(col)[k], 1e-9, "round-off only (< 1e-12 measured by fig04 up to strain 0.05)");
     }
   for (const auto& key : fig.steady_keys) out.golden_steady(key + "_mean", r.steady.at(key));
+  out.plot_value("nu", pt.nu);
+  out.plot_value("mu", pt.shear.mu);
   if (!common.quiet) std::fprintf(stderr, "%s\n", summarize(r).c_str());
   return out.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
