@@ -113,28 +113,31 @@ CommonOptions& Cli::common() {
   return common_;
 }
 
+Cli::Entry& Cli::entry(const std::string& name, const char* caller) {
+  const std::string lname = name.substr(name.find_first_not_of('-'));
+  for (auto& e : entries_)
+    if (e.opt->check_lname(lname)) return e;
+  throw std::logic_error(std::string("Cli::") + caller + ": no option " + name);
+}
+
 void Cli::set_help(const std::string& name, const std::string& help, const std::string& units) {
   require_not_parsed(name);
-  for (auto& e : entries_)
-    if (e.opt->check_lname(name.substr(name.find_first_not_of('-')))) {
-      e.help = help;
-      e.units = units;
-      e.opt->description(describe(e.help, e.show(), e.units));
-      return;
-    }
-  throw std::logic_error("Cli::set_help: no option " + name);
+  Entry& e = entry(name, "set_help");
+  e.help = help;
+  e.units = units;
+  e.opt->description(describe(e.help, e.show(), e.units));
 }
 
 void Cli::remove(const std::string& name) {
   require_not_parsed(name);
-  const std::string lname = name.substr(name.find_first_not_of('-'));
-  for (auto it = entries_.begin(); it != entries_.end(); ++it)
-    if (it->opt->check_lname(lname)) {
-      app_.remove_option(it->opt);  // destroys the option: drop its entry with it
-      entries_.erase(it);
-      return;
-    }
-  throw std::logic_error("Cli::remove: no option " + name);
+  Entry& e = entry(name, "remove");
+  app_.remove_option(e.opt);  // destroys the option: drop its entry with it
+  entries_.erase(std::find_if(entries_.begin(), entries_.end(), [&e](const Entry& x) { return &x == &e; }));
+}
+
+void Cli::on_given(const std::string& name, std::function<void()> f) {
+  require_not_parsed(name);
+  entry(name, "on_given").opt->each([f = std::move(f)](const std::string&) { f(); });
 }
 
 void Cli::add_real(const std::string& name, double& var, const std::string& help,

@@ -70,6 +70,10 @@ class Cli {
   // driver would not honour, e.g. --gamma-dot where the driver sets the rates).
   void remove(const std::string& name);
 
+  // f() runs in parse() when the option is given on the command line (even
+  // with its default value): for options whose meaning depends on it.
+  void on_given(const std::string& name, std::function<void()> f);
+
   // apply(common) sets the defaults of the study --preset/--study name; runs
   // in parse() step 2.
   void on_preset(std::function<void(CommonOptions& common)> apply);
@@ -105,6 +109,7 @@ class Cli {
   void add_entry(CLI::Option* opt, std::string help, std::string units,
                  std::function<std::string()> show, std::function<std::string()> check);
   void require_not_parsed(const std::string& what) const;
+  Entry& entry(const std::string& name, const char* caller);  // throws std::logic_error if absent
 
   std::string program_;
   int argc_;

@@ -31,6 +31,9 @@ void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_opt
                  "mean diameters");
   cli.add_positive("--incline-tol", b.incline.tol, "incline NLGS relative tolerance", "dimensionless");
   cli.add_count("--incline-max-sweeps", b.incline.max_sweeps, 1, "incline NLGS sweep cap per step");
+  cli.on_given("--thetas-mu0", [&s] { s.given.thetas_mu0 = true; });
+  cli.on_given("--thetas-mu", [&s] { s.given.thetas_mu = true; });
+  cli.on_given("--mu-frictional", [&s] { s.given.mu_frictional = true; });
   on_study(cli, [&s, figure = figure_key(cli.program())](const Study& st) {
     apply_incline_sweep_preset(st, s, figure);
   });
@@ -63,17 +66,16 @@ void finish_incline_sweep_options(const CommonOptions& common, InclineSweepSetti
   s.base.seed = common.seed;
   s.threads = resolve_threads(common.threads);
   s.quiet = common.quiet;
-  const auto& d = s.study_defaults;
-  const bool mu_given = s.mu_frictional != d.mu_frictional, thetas_given = s.thetas_mu_text != d.thetas_mu;
-  if (mu_given && !(s.mu_frictional > 0)) throw CLI::ValidationError("--mu-frictional", "must be > 0, got 0");
-  if ((mu_given || thetas_given) && d.mu_frictional == 0)
-    throw Error(std::string(mu_given ? "--mu-frictional" : "--thetas-mu") +
+  const auto& given = s.given;
+  if (given.mu_frictional && !(s.mu_frictional > 0)) throw CLI::ValidationError("--mu-frictional", "must be > 0, got 0");
+  if ((given.mu_frictional || given.thetas_mu) && s.study_mu_frictional == 0)
+    throw Error(std::string(given.mu_frictional ? "--mu-frictional" : "--thetas-mu") +
                 ": the study has no single frictional [[friction]] entry to change; give the frictions in a study file");
-  if (s.thetas_mu0_text != d.thetas_mu0) set_values(s.frictions, 0.0, angles_of(s.thetas_mu0_text, "--thetas-mu0"));
-  if (thetas_given) set_values(s.frictions, d.mu_frictional, angles_of(s.thetas_mu_text, "--thetas-mu"));
-  if (mu_given) {
-    rename_friction(s.frictions, d.mu_frictional, s.mu_frictional);
-    if (densities) rename_friction(*densities, d.mu_frictional, s.mu_frictional);
+  if (given.thetas_mu0) set_values(s.frictions, 0.0, angles_of(s.thetas_mu0_text, "--thetas-mu0"));
+  if (given.thetas_mu) set_values(s.frictions, s.study_mu_frictional, angles_of(s.thetas_mu_text, "--thetas-mu"));
+  if (given.mu_frictional) {
+    rename_friction(s.frictions, s.study_mu_frictional, s.mu_frictional);
+    if (densities) rename_friction(*densities, s.study_mu_frictional, s.mu_frictional);
   }
   for (const auto& f : s.frictions)
     for (const auto& p : angle_sweep(s, f.mu)) check_incline_point(p);

@@ -22,14 +22,14 @@ struct InclineSweepSettings {
   bool quiet = false;
   // --thetas-mu0 "8,12,16": the angles of mu = 0; --thetas-mu and
   // --mu-frictional: the angles and the coefficient of the study's one
-  // frictional entry. Set from the study, applied by
-  // finish_incline_sweep_options where they differ from it.
+  // frictional entry. Shown with the study's values, applied by
+  // finish_incline_sweep_options when given.
   std::string thetas_mu0_text, thetas_mu_text;
-  double mu_frictional = 0;  // 0: the study has no single frictional entry
+  double mu_frictional = 0;        // the one frictional entry's; 0: none or several
+  double study_mu_frictional = 0;  // as the study gives it
   struct {
-    std::string thetas_mu0, thetas_mu;
-    double mu_frictional = 0;
-  } study_defaults;
+    bool thetas_mu0 = false, thetas_mu = false, mu_frictional = false;
+  } given;
 };
 
 // --incline-H --incline-Lx --incline-dt --incline-t-max --incline-t-min --incline-t-avg

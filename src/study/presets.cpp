@@ -79,7 +79,7 @@ void apply_incline_sweep_preset(const Study& s, InclineSweepSettings& sw, const 
     if (f->mu > 0) frictional.push_back(f);
   sw.mu_frictional = frictional.size() == 1 ? frictional[0]->mu : 0.0;
   sw.thetas_mu_text = frictional.size() == 1 ? join_values(frictional[0]->angles) : "";
-  sw.study_defaults = {sw.thetas_mu0_text, sw.thetas_mu_text, sw.mu_frictional};
+  sw.study_mu_frictional = sw.mu_frictional;
 }
 
 }  // namespace cdrheo::app

@@ -126,6 +126,10 @@ TEST(HouseOptions, FrictionOptionsNeedOneFrictionalEntry) {
   }
   for (const char* opt : {"--mu-frictional", "--thetas-mu"})
     EXPECT_THROW(cross_geometry({"--study", file, opt, "0.3"}), cdrheo::Error) << opt;
+  // Given, even with the value shown as its default (0 here), it is refused, never ignored.
+  EXPECT_ANY_THROW(cross_geometry({"--study", file, "--mu-frictional", "0"}));
+  // On a study with one frictional entry, its own value is a no-op.
+  EXPECT_EQ(cross_geometry({"--mu-frictional", "0.4"}).incline.frictions.back().mu, 0.4);
   const auto s = cross_geometry({"--study", file});
   ASSERT_EQ(s.shear.frictions.size(), 2u);
   EXPECT_EQ(s.shear.frictions[1].mu, 0.8);

@@ -117,11 +117,13 @@ TEST(InclineSweep, BadAngleListsAreErrors) {
     app::InclineSweepSettings s;
     app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s, "");
     s.thetas_mu0_text = bad;
+    s.given.thetas_mu0 = true;
     EXPECT_THROW(app::finish_incline_sweep_options(common, s), cdrheo::Error) << bad;
   }
   app::InclineSweepSettings s;
   app::apply_incline_sweep_preset(app::load_study(app::studies_dir() + "/quick.toml"), s, "");
   s.thetas_mu0_text = "8, 12,16";
+  s.given.thetas_mu0 = true;
   app::finish_incline_sweep_options(common, s);
   EXPECT_EQ(app::find_friction(s.frictions, 0.0)->values, (std::vector<double>{8, 12, 16}));
 }
