@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "base/error.hpp"
+#include "base/format.hpp"
 
 namespace cdrheo::app {
 
@@ -40,6 +41,12 @@ StepTolGrid parse_grid(const std::string& steps, const std::string& steps_option
   std::sort(g.steps.begin(), g.steps.end());
   std::sort(g.tols.begin(), g.tols.end(), std::greater<>());
   return g;
+}
+
+std::string number_list_text(const std::vector<double>& values) {
+  std::string s;
+  for (double v : values) s += (s.empty() ? "" : ",") + fmt(v);
+  return s;
 }
 
 }  // namespace cdrheo::app

@@ -11,6 +11,9 @@ namespace cdrheo::app {
 std::vector<double> parse_number_list(const std::string& text, const std::string& option, double lo, double hi,
                                       const std::string& what);
 
+// The inverse, as an option shows it: "8,12,16" (each value as %g).
+std::string number_list_text(const std::vector<double>& values);
+
 // A work-precision grid of the benchmark tools: time steps ascending,
 // tolerances descending, so the reference (smallest step, tightest
 // tolerance) is steps.front(), tols.back(). Every entry positive.

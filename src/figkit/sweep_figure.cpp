@@ -28,12 +28,10 @@ int run_sweep_figure(Cli& cli, const SweepFigure& fig) {
   s.base.seed = common.seed;
   if (s.frictions.empty()) throw NotDrawn("the study gives this figure no shear densities");
   const auto t0 = std::chrono::steady_clock::now();
-  std::string points;
-  for (const auto& f : s.frictions) points += (points.empty() ? "" : "+") + std::to_string(f.values.size());
   char inputs[256];
   std::snprintf(inputs, sizeof inputs, "N=%zu strain=%g window=[%g,%g] dstrain=%g tol=%g points=%s (%s)", s.base.n,
                 s.base.strain, s.base.avg_from, s.base.strain, s.base.shear.dstrain, s.base.shear.tol,
-                points.c_str(), friction_list_text(s.frictions).c_str());
+                point_counts_text(s.frictions).c_str(), friction_list_text(s.frictions).c_str());
   FigureOutput out(cli, fig.name, inputs, fig.figure_dir);
 
   const SweepOptions so = sweep_run_options(s, common, fig.name.substr(0, 5));

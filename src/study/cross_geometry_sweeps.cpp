@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "base/format.hpp"
+#include "cli/number_list.hpp"
 
 namespace cdrheo::app {
 
@@ -29,17 +30,10 @@ void finish_cross_geometry_options(const CommonOptions& common, CrossGeometrySet
 
 namespace {
 
-std::string sizes(const std::vector<FrictionPoints>& list) {
-  std::string out;
-  for (const auto& f : list) out += (out.empty() ? "" : "+") + std::to_string(f.values.size());
-  return out.empty() ? "0" : out;
-}
-
 std::string angles(const std::vector<FrictionPoints>& list) {
   std::string out;
   for (const auto& f : list) {
-    out += fmt(" mu%g=", f.mu);
-    for (std::size_t k = 0; k < f.values.size(); ++k) out += (k ? "," : "") + fmt(f.values[k]);
+    out += fmt(" mu%g=", f.mu) + number_list_text(f.values);
   }
   return out;
 }
@@ -53,7 +47,7 @@ std::string describe_inputs(const CrossGeometrySettings& s) {
                 "shear: N=%zu strain=%g window=[%g,%g] dstrain=%g tol=%g points=%s; incline: H=%g Lx=%g dt=%g "
                 "t_avg=%g t_max=%g bulk_margin=%g thetas",
                 s.shear.base.n, s.shear.base.strain, s.shear.base.avg_from, s.shear.base.strain,
-                s.shear.base.shear.dstrain, s.shear.base.shear.tol, sizes(s.shear.frictions).c_str(), b.pile.H_D,
+                s.shear.base.shear.dstrain, s.shear.base.shear.tol, point_counts_text(s.shear.frictions).c_str(), b.pile.H_D,
                 b.pile.Lx_D, b.incline.dt, b.t_avg, b.t_max, b.bulk_margin_D);
   return buf + angles(s.incline.frictions);
 }

@@ -22,4 +22,10 @@ std::string friction_list_text(const std::vector<FrictionPoints>& list) {
   return s.empty() ? "no friction" : s;
 }
 
+std::string point_counts_text(const std::vector<FrictionPoints>& list) {
+  std::string s;
+  for (const auto& f : list) s += (s.empty() ? "" : "+") + std::to_string(f.values.size());
+  return s.empty() ? "0" : s;
+}
+
 }  // namespace cdrheo::app

@@ -19,4 +19,7 @@ FrictionPoints* find_friction(std::vector<FrictionPoints>& list, double mu);
 // "mu = 0", "mu = 0.2, 0.8": the frictions of a list, for messages.
 std::string friction_list_text(const std::vector<FrictionPoints>& list);
 
+// "10+7": the number of points per friction, for input summaries ("0": none).
+std::string point_counts_text(const std::vector<FrictionPoints>& list);
+
 }  // namespace cdrheo::app

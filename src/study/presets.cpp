@@ -1,20 +1,10 @@
 #include "study/presets.hpp"
 
-#include <cstdio>
+#include "cli/number_list.hpp"
 
 namespace cdrheo::app {
 
 namespace {
-
-std::string join_values(const std::vector<double>& v) {
-  std::string s;
-  for (double x : v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%s%g", s.empty() ? "" : ",", x);
-    s += b;
-  }
-  return s;
-}
 
 // The figure's frictions with a non-empty list (densities or angles).
 std::vector<FrictionPoints> points_of(const Study& s, const std::string& figure,
@@ -73,12 +63,12 @@ void apply_incline_sweep_preset(const Study& s, InclineSweepSettings& sw, const 
   sw.frictions = points_of(s, figure, &StudyFriction::angles);
   // The defaults of --thetas-mu0, --thetas-mu and --mu-frictional.
   const FrictionPoints* f0 = find_friction(sw.frictions, 0.0);
-  sw.thetas_mu0_text = f0 ? join_values(f0->values) : "";
+  sw.thetas_mu0_text = f0 ? number_list_text(f0->values) : "";
   std::vector<const StudyFriction*> frictional;
   for (const StudyFriction* f : s.frictions_for(figure))
     if (f->mu > 0) frictional.push_back(f);
   sw.mu_frictional = frictional.size() == 1 ? frictional[0]->mu : 0.0;
-  sw.thetas_mu_text = frictional.size() == 1 ? join_values(frictional[0]->angles) : "";
+  sw.thetas_mu_text = frictional.size() == 1 ? number_list_text(frictional[0]->angles) : "";
   sw.study_mu_frictional = sw.mu_frictional;
 }
 
