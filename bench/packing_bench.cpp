@@ -3,10 +3,12 @@
 // and the largest overlap left, one row per N.
 // Usage: packing_bench [--Ns 2500,10000] [--nu 0.8] [--seed 1]
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "base/cpu_clock.hpp"
+#include "base/format.hpp"
 #include "cli/cli.hpp"
 #include "cli/number_list.hpp"
 #include "core/material.hpp"
@@ -24,6 +26,8 @@ int main(int argc, char** argv) {
     cli.add_count("--seed", seed, 0, "random seed of the packings");
     cli.parse();
     const auto ns = app::parse_number_list(ns_text, "--Ns", 1, 1e8, "a grain count of at least 2");
+    for (double n : ns)
+      if (n != std::floor(n)) throw CLI::ValidationError("--Ns", "a grain count must be a whole number, got " + fmt(n));
     const Material mat;  // the paper's: <R> = 0.7, radii uniform within +-25%
     std::printf("# packing_bench: the packing generator alone, nu = %g, seed %ld\n", nu, seed);
     std::printf("# N nu wall_s cpu_s projections max_overlap_D\n");
