@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     if (pts.size() < 2) throw Error("--heights: give at least two heights");
     std::ofstream out(table);  // opened before the runs: an unwritable path fails at once
     if (!out) throw Error("cannot write the table '" + table + "'");
-    const app::InclineSweepOutcome o = app::run_incline_points(pts, {s.cache_dir, s.threads, s.quiet, "height"});
+    const app::InclineSweepOutcome o = app::run_incline_points(pts, {s.cache_dir, s.threads, s.quiet, "height"}, s.replicas);
 
     out << "# incline height independence: theta = " << theta << " deg, mu = " << mu << ", Lx = " << s.base.pile.Lx_D
         << " <D>, dt = " << s.base.incline.dt << ", t_avg = " << s.base.t_avg << ", bulk margin "
@@ -64,7 +64,10 @@ int main(int argc, char** argv) {
     for (const auto& p : o.points)
       out << "# H = " << p.H_D << ": " << (p.failed.empty() ? app::to_string(p.status) : "failed") << ": " << p.message
           << "\n";
-    out << "# z = (value(H) - value(H_ref)) / sqrt(err(H)^2 + err(H_ref)^2), block-averaging errors of one run each\n";
+    out << "# z = (value(H) - value(H_ref)) / sqrt(err(H)^2 + err(H_ref)^2), errors "
+        << (s.replicas > 1 ? "combined over " + std::to_string(s.replicas) + " replicas per height"
+                           : std::string("block-averaging errors of one run each"))
+        << "\n";
     out << "# quantity";
     for (const auto& p : o.points) out << "  H" << p.H_D << " err";
     for (std::size_t k = 1; k < o.points.size(); ++k) out << "  z_H" << o.points[k].H_D;

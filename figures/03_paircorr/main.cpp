@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
     auto& common = cli.common();
     app::SweepSettings s;
     app::add_sweep_options(cli, s);
+    cli.remove("--replicas");  // g(d) of one run's configurations per density
     double d_max = 5.0, bin = 0.01;
     cli.add_positive("--d-max", d_max, "largest reduced distance histogrammed", "R_i + R_j");
     cli.add_positive("--bin", bin, "histogram bin width", "R_i + R_j");

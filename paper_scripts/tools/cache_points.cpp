@@ -9,7 +9,9 @@
 // cache: without it, two drivers run side by side would each work through
 // their sweeps on one core, and the shared points would make one wait for
 // the other (the cache's file locks keep them from computing a point twice).
-// On a cluster, each point is one job of an array (--list, --index).
+// Every sweep point runs as the study's `replicas` (or --replicas) replicas,
+// each a point of its own. On a cluster, each is one job of an array
+// (--list, --index).
 //   cache_points --study studies/examples/friction.toml --threads 2
 //   cache_points --preset paper --list                      # number of points, then one line each
 //   cache_points --preset paper --index 7 --cache /shared/cdrheo-cache
@@ -25,6 +27,7 @@
 #include "figkit/cross_geometry_figure.hpp"
 #include "study/incline_options.hpp"
 #include "store/incline_record.hpp"
+#include "store/replicas.hpp"
 #include "store/shear_record.hpp"
 #include "run/parallel_points.hpp"
 #include "io/progress.hpp"
@@ -43,32 +46,48 @@ struct Job {
   std::string key;  // the cache key (inputs and simulation version)
 };
 
-// `figure_point`: the preset's point of figures 2 and 8 (their defaults).
+// " replica r/R" for R >= 2 replicas, else "".
+std::string replica_text(int r, int replicas) {
+  return replicas > 1 ? " replica " + std::to_string(r + 1) + "/" + std::to_string(replicas) : "";
+}
+
+// `figure_point`: the preset's point of figures 2 and 8 (their defaults),
+// run once; every sweep point as its study's replicas, each a job.
 std::vector<Job> jobs_costliest_first(const app::CrossGeometrySettings& s, const app::InclinePoint& figure_point) {
   std::vector<Job> jobs;
   std::vector<std::string> keys;
-  char name[96];
-  auto add_incline = [&](const app::InclinePoint& p, const char* what) {
-    const std::string key = app::incline_point_key(p);
-    if (std::find(keys.begin(), keys.end(), key) != keys.end()) return;
-    keys.push_back(key);
-    std::snprintf(name, sizeof name, "%s theta=%g mu=%g H=%g", what, p.incline.theta_deg, p.incline.mu, p.pile.H_D);
-    jobs.push_back({true, {}, p, name, key});
+  char name[128];
+  auto add_incline = [&](app::InclinePoint p, const char* what, int replicas) {
+    const std::uint64_t seed = p.seed;
+    for (int r = 0; r < replicas; ++r) {
+      p.seed = app::replica_seed(seed, r);
+      const std::string key = app::incline_point_key(p);
+      if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+      keys.push_back(key);
+      std::snprintf(name, sizeof name, "%s theta=%g mu=%g H=%g%s", what, p.incline.theta_deg, p.incline.mu, p.pile.H_D,
+                    replica_text(r, replicas).c_str());
+      jobs.push_back({true, {}, p, name, key});
+    }
   };
-  add_incline(figure_point, "incline (figures 2, 8)");
+  add_incline(figure_point, "incline (figures 2, 8)", 1);
   // The larger the friction, the more sweeps per step: highest mu first.
   auto by_mu = [](std::vector<app::FrictionPoints> list) {
     std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.mu > b.mu; });
     return list;
   };
   for (const auto& f : by_mu(s.incline.frictions))
-    for (const auto& p : app::angle_sweep(s.incline, f.mu)) add_incline(p, "incline");
+    for (const auto& p : app::angle_sweep(s.incline, f.mu)) add_incline(p, "incline", s.incline.replicas);
   for (const auto& f : by_mu(s.shear.frictions)) {
     auto pts = app::density_sweep(s.shear, f.mu);
     std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.nu > b.nu; });
-    for (const auto& p : pts) {
-      std::snprintf(name, sizeof name, "shear nu=%.3f mu=%.2f N=%zu", p.nu, p.shear.mu, p.n);
-      jobs.push_back({false, p, {}, name, app::point_key(p)});
+    for (app::ShearPoint p : pts) {
+      const std::uint64_t seed = p.seed;
+      for (int r = 0; r < s.shear.replicas; ++r) {
+        p.seed = app::replica_seed(seed, r);
+        std::snprintf(name, sizeof name, "shear nu=%.3f mu=%.2f N=%zu%s", p.nu, p.shear.mu, p.n,
+                      replica_text(r, s.shear.replicas).c_str());
+        jobs.push_back({false, p, {}, name, app::point_key(p)});
+      }
     }
   }
   return jobs;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "figkit/replica_output.hpp"
 #include "io/table.hpp"
 
 namespace cdrheo::app {
@@ -53,6 +54,18 @@ std::string message_with_trust(const InclineSweepPoint& p) {
   return why.empty() ? p.message : p.message + " [not trusted: " + why + "]";
 }
 
+// Every point's replicas (nullptr for a point that could not run), or none
+// when every point ran once.
+std::vector<const std::vector<measure::ReplicaValues>*> replica_lists(const InclineSweepOutcome& o) {
+  std::vector<const std::vector<measure::ReplicaValues>*> lists;
+  bool any = false;
+  for (const auto& p : o.points) {
+    lists.push_back(p.replicas.empty() ? nullptr : &p.replicas);
+    any = any || !p.replicas.empty();
+  }
+  return any ? lists : std::vector<const std::vector<measure::ReplicaValues>*>{};
+}
+
 }  // namespace
 
 void write_incline_sweep_table(const std::string& path, const InclineSweepOutcome& o,
@@ -64,6 +77,12 @@ void write_incline_sweep_table(const std::string& path, const InclineSweepOutcom
   char line[96];
   std::snprintf(line, sizeof line, "steady angles: %g to %g deg", o.lowest_steady_deg(), o.highest_steady_deg());
   hdr.push_back(line);
+  if (const auto lists = replica_lists(o); !lists.empty())
+    for (const auto* l : lists)
+      if (l) {
+        hdr.push_back(replica_rule_text(l->size()) + ", over its steady and trusted replicas");
+        break;
+      }
   for (const auto& p : o.points) {
     std::snprintf(line, sizeof line, "theta=%g mu=%g H=%g %s: ", p.theta_deg, p.mu, p.H_D, status_name(p).c_str());
     hdr.push_back(line + message_with_trust(p));
@@ -88,6 +107,8 @@ void write_incline_sweep_h5(io::H5Writer& h5, const std::string& group, const In
     h5.attr(g.empty() ? "/" : g, "status_" + std::to_string(k), status_name(o.points[k]));
     h5.attr(g.empty() ? "/" : g, "message_" + std::to_string(k), message_with_trust(o.points[k]));
   }
+  if (const auto lists = replica_lists(o); !lists.empty())
+    write_replicas_h5(h5, g + "/replicas", lists, incline_sweep_quantities());
 }
 
 }  // namespace cdrheo::app

@@ -1,5 +1,6 @@
 #include "figkit/density_sweep_output.hpp"
 
+#include "figkit/replica_output.hpp"
 #include "io/table.hpp"
 #include "store/shear_record.hpp"
 
@@ -46,12 +47,22 @@ Columns columns(const SweepOutcome& o) {
   return c;
 }
 
+// The replicas of the points that ran, point after point (none when every point ran once).
+std::vector<const std::vector<measure::ReplicaValues>*> replica_lists(const SweepOutcome& o) {
+  std::vector<const std::vector<measure::ReplicaValues>*> lists;
+  for (std::size_t k = 0; k < o.results.size(); ++k)
+    if (o.failed[k].empty() && k < o.replicas.size() && !o.replicas[k].empty()) lists.push_back(&o.replicas[k]);
+  return lists;
+}
+
 }  // namespace
 
 void write_sweep_table(const std::string& path, const SweepOutcome& o, const std::vector<std::string>& header) {
   Columns c = columns(o);
   std::vector<std::string> h = header;
   for (const auto& f : c.failures) h.push_back("point not run: " + f);
+  if (const auto lists = replica_lists(o); !lists.empty())
+    h.push_back(replica_rule_text(lists.front()->size()));
   io::write_table(path, c.names, c.cols, h);
 }
 
@@ -60,6 +71,7 @@ void write_sweep_h5(io::H5Writer& h5, const std::string& group, const SweepOutco
   for (std::size_t k = 0; k < c.names.size(); ++k) h5.dataset(group + "/" + c.names[k], c.cols[k]);
   h5.attr(group, "failed_points", static_cast<std::int64_t>(c.failures.size()));
   for (std::size_t k = 0; k < c.failures.size(); ++k) h5.attr(group, "failed_" + std::to_string(k), c.failures[k]);
+  if (const auto lists = replica_lists(o); !lists.empty()) write_replicas_h5(h5, group + "/replicas", lists, sweep_quantities());
 }
 
 

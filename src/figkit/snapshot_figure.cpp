@@ -12,6 +12,7 @@ int run_snapshot_figure(Cli& cli, const SnapshotFigureSpec& spec,
   auto& common = cli.common();
   SweepSettings s;
   add_sweep_options(cli, s);
+  cli.remove("--replicas");  // the figure draws one run's configurations
   double nu = 0.80;
   cli.add_range("--nu", nu, 0.0, 0.9, spec.nu_help, "dimensionless", true, true);
   spec.add_options(cli);

@@ -1,5 +1,6 @@
 #include "store/incline_sweep.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -9,6 +10,7 @@
 #include "run/parallel_points.hpp"
 #include "run/solver_trust.hpp"
 #include "store/incline_record.hpp"
+#include "store/replicas.hpp"
 
 namespace cdrheo::app {
 
@@ -83,44 +85,103 @@ bool run_or_load_incline_point(const InclinePoint& pt, const std::string& cache_
   return cached;
 }
 
-InclineSweepOutcome run_incline_points(const std::vector<InclinePoint>& points, const SweepOptions& s) {
+InclineSweepPoint combine_incline_replicas(std::vector<InclineSweepPoint> runs,
+                                           const std::vector<std::uint64_t>& seeds) {
+  if (runs.size() < 2) return std::move(runs.at(0));
+  std::vector<measure::ReplicaValues> values, usable;
+  std::size_t first_usable = runs.size(), first_other = runs.size();
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const InclineSweepPoint& p = runs[r];
+    const std::string why = p.distrust_reason();
+    values.push_back({seeds.at(r), p.bulk, std::string(to_string(p.status)) + (why.empty() ? "" : " [not trusted: " + why + "]")});
+    if (p.steady()) {
+      usable.push_back(values.back());
+      if (first_usable == runs.size()) first_usable = r;
+    } else if (first_other == runs.size()) {
+      first_other = r;
+    }
+  }
+  const bool steady = 2 * usable.size() >= runs.size();
+  InclineSweepPoint out = std::move(runs[steady ? first_usable : first_other]);
+  if (steady) {
+    for (auto& [name, me] : out.bulk) me = measure::combine_replicas(usable, name).value;
+    for (const InclineSweepPoint& p : runs)
+      if (p.steady()) {
+        out.capped_fraction = std::max(out.capped_fraction, p.capped_fraction);
+        out.max_overlap_over_D = std::max(out.max_overlap_over_D, p.max_overlap_over_D);
+      }
+  }
+  out.message += "; " + std::to_string(usable.size()) + " of " + std::to_string(runs.size()) +
+                 " replicas steady and trusted";
+  out.replicas = std::move(values);
+  return out;
+}
+
+InclineSweepOutcome run_incline_points(const std::vector<InclinePoint>& points, const SweepOptions& s, int replicas) {
+  if (replicas < 1) throw Error("run_incline_points: replicas must be >= 1");
+  const std::size_t R = static_cast<std::size_t>(replicas);
+  // Task k * R + r is replica r of point k.
+  std::vector<InclinePoint> tasks;
+  for (const InclinePoint& p : points)
+    for (int r = 0; r < replicas; ++r) {
+      tasks.push_back(p);
+      tasks.back().seed = replica_seed(p.seed, r);
+    }
   const std::string& label = s.label;
-  InclineSweepOutcome o;
-  o.points.resize(points.size());
-  std::vector<char> was_cached(points.size(), 0);
-  const unsigned workers = std::max(1u, std::min<unsigned>(s.threads, static_cast<unsigned>(points.size())));
+  std::vector<InclineSweepPoint> runs(tasks.size());
+  std::vector<char> was_cached(tasks.size(), 0);
+  const unsigned workers = std::max(1u, std::min<unsigned>(s.threads, static_cast<unsigned>(tasks.size())));
   std::size_t done = 0;
+  auto name = [&](std::size_t k) {
+    const InclinePoint& pt = tasks[k];
+    char b[96];
+    const int len = std::snprintf(b, sizeof b, "theta=%g mu=%g H=%g", pt.incline.theta_deg, pt.incline.mu, pt.pile.H_D);
+    if (R > 1) std::snprintf(b + len, sizeof b - len, " replica %zu/%zu", k % R + 1, R);
+    return std::string(b);
+  };
   const auto failed = parallel_points(
-      points.size(), s.threads,
+      tasks.size(), s.threads,
       [&](std::size_t k) {
         // Per-point progress lines would interleave between threads.
-        was_cached[k] = run_or_load_incline_point(points[k], s.cache_dir, s.quiet || workers > 1, o.points[k]);
+        was_cached[k] = run_or_load_incline_point(tasks[k], s.cache_dir, s.quiet || workers > 1, runs[k]);
       },
       [&](std::size_t k, const std::string& failure) {
         if (s.quiet) return;
-        const InclinePoint& pt = points[k];
         if (!failure.empty()) {
-          std::fprintf(stderr, "[%s] point theta=%g mu=%g failed: %s\n", label.c_str(), pt.incline.theta_deg,
-                       pt.incline.mu, failure.c_str());
+          std::fprintf(stderr, "[%s] point %s failed: %s\n", label.c_str(), name(k).c_str(), failure.c_str());
           return;
         }
         ++done;
-        std::fprintf(stderr, "[%s] point %zu/%zu (theta=%g mu=%g H=%g) %s: %s\n", label.c_str(), done, points.size(),
-                     pt.incline.theta_deg, pt.incline.mu, pt.pile.H_D, was_cached[k] ? "from cache" : "computed",
-                     to_string(o.points[k].status));
+        std::fprintf(stderr, "[%s] point %zu/%zu (%s) %s: %s\n", label.c_str(), done, tasks.size(), name(k).c_str(),
+                     was_cached[k] ? "from cache" : "computed", to_string(runs[k].status));
       });
+  InclineSweepOutcome o;
   for (std::size_t k = 0; k < points.size(); ++k) {
-    if (!failed[k].empty()) {
-      InclineSweepPoint& p = o.points[k];
-      p = InclineSweepPoint{};
-      p.theta_deg = points[k].incline.theta_deg;
-      p.mu = points[k].incline.mu;
-      p.H_D = points[k].pile.H_D;
-      p.failed = failed[k];
-      p.message = failed[k];
+    std::vector<InclineSweepPoint> mine;
+    std::vector<std::uint64_t> seeds;
+    std::string failure;
+    for (std::size_t r = 0; r < R && failure.empty(); ++r) {
+      const std::size_t t = k * R + r;
+      if (!failed[t].empty()) {
+        failure = R > 1 ? "replica " + std::to_string(r + 1) + " (seed " + std::to_string(tasks[t].seed) + "): " + failed[t]
+                        : failed[t];
+        break;
+      }
+      (was_cached[t] ? o.cached : o.computed)++;
+      mine.push_back(std::move(runs[t]));
+      seeds.push_back(tasks[t].seed);
+    }
+    if (failure.empty()) {
+      o.points.push_back(combine_incline_replicas(std::move(mine), seeds));
       continue;
     }
-    (was_cached[k] ? o.cached : o.computed)++;
+    InclineSweepPoint p;
+    p.theta_deg = points[k].incline.theta_deg;
+    p.mu = points[k].incline.mu;
+    p.H_D = points[k].pile.H_D;
+    p.failed = failure;
+    p.message = failure;
+    o.points.push_back(std::move(p));
   }
   return o;
 }

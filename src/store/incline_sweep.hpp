@@ -11,11 +11,13 @@
 // steady flow for each mu: the lowest steady angle approximates the repose
 // angle.
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "measure/block_average.hpp"
+#include "measure/replica_mean.hpp"
 #include "run/incline_point.hpp"
 #include "store/point_cache.hpp"
 
@@ -37,6 +39,10 @@ struct InclineSweepPoint {
   double capped_fraction = 0, max_overlap_over_D = 0, sweeps_mean = 0;
   std::size_t n_mobile = 0;
   std::string cache_file;
+  // R >= 2 replicas (store/replicas.hpp): each one's seed, bulk values (none
+  // unless steady) and status word (with " [not trusted: ...]" when so).
+  // Empty for a point run once.
+  std::vector<measure::ReplicaValues> replicas;
 
   // A steady flow: bulk means exist.
   bool has_bulk() const { return failed.empty() && status == FlowStatus::steady; }
@@ -49,7 +55,7 @@ struct InclineSweepPoint {
 
 struct InclineSweepOutcome {
   std::vector<InclineSweepPoint> points;  // in the order of the angles
-  int computed = 0, cached = 0;
+  int computed = 0, cached = 0;  // replicas
 
   std::vector<std::size_t> steady_points() const;  // indices of steady (and trusted) points
   // Lowest / highest steady angle, NaN when no point is steady.
@@ -65,8 +71,17 @@ const std::vector<std::string>& incline_sweep_quantities();
 bool run_or_load_incline_point(const InclinePoint& pt, const std::string& cache_dir, bool quiet,
                                InclineSweepPoint& out);
 
-// Any list of incline points (an angle sweep, two heights), run in parallel
-// with their cache.
-InclineSweepOutcome run_incline_points(const std::vector<InclinePoint>& points, const SweepOptions& opt);
+// A point from its replicas (replica 0 first, `seeds` theirs). With at least
+// half of them steady and trusted, the point is steady: the summary of the
+// first such replica with the bulk values combined over all such replicas
+// (measure/replica_mean.hpp); otherwise it is the first other replica (a
+// stopped or drifting flow, or untrusted solves). The message says how many
+// replicas were steady. One replica is returned as it is.
+InclineSweepPoint combine_incline_replicas(std::vector<InclineSweepPoint> runs, const std::vector<std::uint64_t>& seeds);
+
+// Any list of incline points (an angle sweep, two heights), each run as
+// `replicas` replicas, in parallel with their cache.
+InclineSweepOutcome run_incline_points(const std::vector<InclinePoint>& points, const SweepOptions& opt,
+                                       int replicas = 1);
 
 }  // namespace cdrheo::app

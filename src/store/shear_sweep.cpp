@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cstdio>
 
+#include "base/error.hpp"
 #include "run/parallel_points.hpp"
 #include "store/point_cache.hpp"
 #include "io/progress.hpp"
+#include "store/replicas.hpp"
 #include "store/shear_record.hpp"
 
 namespace cdrheo::app {
@@ -26,36 +28,83 @@ bool run_or_load_point(const ShearPoint& pt, const std::string& cache_dir, bool 
       [&] { save_point(path, out); }, quiet);
 }
 
-SweepOutcome run_sweep(const std::vector<ShearPoint>& points, const SweepOptions& opt) {
-  SweepOutcome o;
-  o.results.resize(points.size());
-  std::vector<char> was_cached(points.size(), 0);
+ShearPointResult combine_shear_replicas(std::vector<ShearPointResult> runs,
+                                        std::vector<measure::ReplicaValues>& values) {
+  values.clear();
+  if (runs.size() < 2) return std::move(runs.at(0));
+  for (const ShearPointResult& r : runs) values.push_back({r.point.seed, r.steady, distrust_reason(r)});
+  ShearPointResult out = std::move(runs[0]);
+  for (auto& [name, me] : out.steady) me = measure::combine_replicas(values, name).value;
+  out.wall_seconds = out.cpu_seconds = out.packing_seconds = 0;
+  for (const ShearPointResult& r : runs) {
+    out.capped_fraction = std::max(out.capped_fraction, r.capped_fraction);
+    out.max_overlap_over_D = std::max(out.max_overlap_over_D, r.max_overlap_over_D);
+    out.wall_seconds += r.wall_seconds;
+    out.cpu_seconds += r.cpu_seconds;
+    out.packing_seconds += r.packing_seconds;
+  }
+  return out;
+}
+
+SweepOutcome run_sweep(const std::vector<ShearPoint>& points, const SweepOptions& opt, int replicas) {
+  if (replicas < 1) throw Error("run_sweep: replicas must be >= 1");
+  const std::size_t R = static_cast<std::size_t>(replicas);
+  // Task k * R + r is replica r of point k.
+  std::vector<ShearPoint> tasks;
+  for (const ShearPoint& p : points)
+    for (int r = 0; r < replicas; ++r) {
+      tasks.push_back(p);
+      tasks.back().seed = replica_seed(p.seed, r);
+    }
+  std::vector<ShearPointResult> runs(tasks.size());
+  std::vector<char> was_cached(tasks.size(), 0);
   const auto start = std::chrono::steady_clock::now();
-  const unsigned workers = std::max(1u, std::min<unsigned>(opt.threads, static_cast<unsigned>(points.size())));
+  const unsigned workers = std::max(1u, std::min<unsigned>(opt.threads, static_cast<unsigned>(tasks.size())));
   std::size_t done = 0;
-  o.failed = parallel_points(
-      points.size(), opt.threads,
+  auto name = [&](std::size_t k) {
+    char b[96];
+    const int len = std::snprintf(b, sizeof b, "nu=%.3f mu=%.2f", tasks[k].nu, tasks[k].shear.mu);
+    if (R > 1) std::snprintf(b + len, sizeof b - len, " replica %zu/%zu", k % R + 1, R);
+    return std::string(b);
+  };
+  const std::vector<std::string> failed = parallel_points(
+      tasks.size(), opt.threads,
       [&](std::size_t k) {
         // Per-point progress lines would interleave between threads.
-        was_cached[k] = run_or_load_point(points[k], opt.cache_dir, opt.quiet || workers > 1, o.results[k]);
+        was_cached[k] = run_or_load_point(tasks[k], opt.cache_dir, opt.quiet || workers > 1, runs[k]);
       },
       [&](std::size_t k, const std::string& failure) {
         if (opt.quiet) return;
         if (!failure.empty()) {
-          std::fprintf(stderr, "[%s] point nu=%.3f mu=%.2f failed: %s\n", opt.label.c_str(), points[k].nu,
-                       points[k].shear.mu, failure.c_str());
+          std::fprintf(stderr, "[%s] point %s failed: %s\n", opt.label.c_str(), name(k).c_str(), failure.c_str());
           return;
         }
         ++done;
-        std::fprintf(stderr, "[%s] point %zu/%zu (nu=%.3f mu=%.2f) %s%s\n", opt.label.c_str(), done, points.size(),
-                     points[k].nu, points[k].shear.mu,
+        std::fprintf(stderr, "[%s] point %zu/%zu (%s) %s%s\n", opt.label.c_str(), done, tasks.size(), name(k).c_str(),
                      was_cached[k] ? "from cache"
-                                   : ("computed in " + std::to_string(static_cast<int>(o.results[k].wall_seconds)) + " s").c_str(),
+                                   : ("computed in " + std::to_string(static_cast<int>(runs[k].wall_seconds)) + " s").c_str(),
                      eta_suffix(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), done,
-                                points.size()).c_str());
+                                tasks.size()).c_str());
       });
-  for (std::size_t k = 0; k < points.size(); ++k)
-    if (o.failed[k].empty()) (was_cached[k] ? o.cached : o.computed)++;
+  SweepOutcome o;
+  o.results.resize(points.size());
+  o.failed.resize(points.size());
+  o.replicas.resize(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    std::vector<ShearPointResult> mine;
+    for (std::size_t r = 0; r < R; ++r) {
+      const std::size_t t = k * R + r;
+      if (!failed[t].empty()) {
+        o.failed[k] = R > 1 ? "replica " + std::to_string(r + 1) + " (seed " + std::to_string(tasks[t].seed) +
+                                  "): " + failed[t]
+                            : failed[t];
+        break;
+      }
+      (was_cached[t] ? o.cached : o.computed)++;
+      mine.push_back(std::move(runs[t]));
+    }
+    if (o.failed[k].empty()) o.results[k] = combine_shear_replicas(std::move(mine), o.replicas[k]);
+  }
   return o;
 }
 

@@ -4,14 +4,18 @@
 
 #include "cli/number_list.hpp"
 #include "study/cache_option.hpp"
+#include "study/replicas_option.hpp"
 #include "study/presets.hpp"
 #include "base/error.hpp"
 
 namespace cdrheo::app {
 
-void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_option) {
+void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool standalone) {
   InclinePoint& b = s.base;
-  if (cache_option) add_cache_option(cli, s.cache_dir);
+  if (standalone) {
+    add_replicas_option(cli, s.replicas);
+    add_cache_option(cli, s.cache_dir);
+  }
   cli.add_string("--thetas-mu0", s.thetas_mu0_text, "incline angles of the mu = 0 sweep, degrees, comma-separated");
   cli.add_string("--thetas-mu", s.thetas_mu_text,
                  "incline angles of the study's one frictional sweep, degrees, comma-separated");
@@ -96,7 +100,7 @@ std::vector<InclinePoint> angle_sweep(const InclineSweepSettings& s, double mu) 
 InclineSweepOutcome run_incline_sweep(const InclineSweepSettings& s, double mu) {
   char label[32];
   std::snprintf(label, sizeof label, "incline mu=%g", mu);
-  return run_incline_points(angle_sweep(s, mu), {s.cache_dir, s.threads, s.quiet, label});
+  return run_incline_points(angle_sweep(s, mu), {s.cache_dir, s.threads, s.quiet, label}, s.replicas);
 }
 
 }  // namespace cdrheo::app

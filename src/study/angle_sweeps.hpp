@@ -18,6 +18,7 @@ struct InclineSweepSettings {
   InclinePoint base;                      // sizes, time step, windows (theta and mu are set per point)
   std::vector<FrictionPoints> frictions;  // angles in degrees per friction coefficient, the study's order
   std::string cache_dir = kDefaultCacheDir;
+  int replicas = 1;                       // runs of every point, seeds seed, seed + 1, ... (store/replicas.hpp)
   unsigned threads = 1;                   // points in parallel
   bool quiet = false;
   // --thetas-mu0 "8,12,16": the angles of mu = 0; --thetas-mu and
@@ -35,9 +36,10 @@ struct InclineSweepSettings {
 // --incline-H --incline-Lx --incline-dt --incline-t-max --incline-t-min --incline-t-avg
 // --incline-block-time --incline-bulk-margin --incline-tol --incline-max-sweeps
 // --thetas-mu0 --thetas-mu --mu-frictional, study-aware (all incline ones
-// prefixed --incline-, beside the shear sweep's options), and --cache unless
-// cache_option is false (a driver that also runs shear sweeps shares theirs).
-void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool cache_option = true);
+// prefixed --incline-, beside the shear sweep's options), and --cache and
+// --replicas unless `standalone` is false (a driver that also runs shear
+// sweeps shares theirs).
+void add_incline_sweep_options(Cli& cli, InclineSweepSettings& s, bool standalone = true);
 
 // After cli.parse(): seed, threads (resolve_threads) and quiet from the
 // common options; the friction options given (a --mu-frictional also

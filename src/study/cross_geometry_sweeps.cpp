@@ -22,6 +22,7 @@ void add_cross_geometry_options(Cli& cli, CrossGeometrySettings& s) {
 void finish_cross_geometry_options(const CommonOptions& common, CrossGeometrySettings& s) {
   s.shear.base.seed = common.seed;
   s.incline.cache_dir = s.shear.cache_dir;
+  s.incline.replicas = s.shear.replicas;
   finish_incline_sweep_options(common, s.incline, &s.shear.frictions);  // one frictional mu for both geometries
   if (s.frictionless_only)
     for (auto* list : {&s.shear.frictions, &s.incline.frictions})
@@ -80,7 +81,8 @@ CrossGeometryRuns run_cross_geometry(const CrossGeometrySettings& s) {
     const auto pts = angle_sweep(s.incline, f.mu);
     ip.insert(ip.end(), pts.begin(), pts.end());
   }
-  InclineSweepOutcome inc = run_incline_points(ip, {s.incline.cache_dir, s.incline.threads, s.incline.quiet, "incline"});
+  InclineSweepOutcome inc =
+      run_incline_points(ip, {s.incline.cache_dir, s.incline.threads, s.incline.quiet, "incline"}, s.incline.replicas);
   for (std::size_t k = 0; k < ip.size(); ++k) r.at(ip[k].incline.mu)->incline.points.push_back(inc.points[k]);
   if (!s.incline.quiet)
     std::fprintf(stderr, "[cross] shear: %d computed, %d cached; incline: %d computed, %d cached\n", all.computed,

@@ -14,7 +14,7 @@ namespace cdrheo::app {
 
 struct CrossGeometrySettings {
   SweepSettings shear;
-  InclineSweepSettings incline;   // shares the shear sweep's --cache
+  InclineSweepSettings incline;   // shares the shear sweep's --cache and --replicas
   bool frictionless_only = false;  // run only the mu = 0 sweeps (figure 9)
 };
 

@@ -4,6 +4,7 @@
 
 #include "cli/not_drawn.hpp"
 #include "study/cache_option.hpp"
+#include "study/replicas_option.hpp"
 #include "study/presets.hpp"
 #include "base/error.hpp"
 
@@ -17,6 +18,7 @@ void add_sweep_options(Cli& cli, SweepSettings& s) {
   cli.add_positive("--tol", s.base.shear.tol, "NLGS relative tolerance", "dimensionless");
   cli.add_count("--max-sweeps", s.base.shear.max_sweeps, 1, "NLGS sweep cap per step");
   cli.add_range("--relax", s.base.shear.relax, 0.0, 2.0, "NLGS over-relaxation factor", "dimensionless", true, true);
+  add_replicas_option(cli, s.replicas);
   add_cache_option(cli, s.cache_dir);
   on_study(cli, [&s, figure = figure_key(cli.program())](const Study& st) { apply_sweep_preset(st, s, figure); });
 }
@@ -48,13 +50,14 @@ DensitySweeps run_density_sweeps(const SweepSettings& s, const SweepOptions& opt
       pts.push_back(p);
       of.push_back(i);
     }
-  SweepOutcome all = run_sweep(pts, opt);
+  SweepOutcome all = run_sweep(pts, opt, s.replicas);
   DensitySweeps d;
   for (const auto& f : s.frictions) d.sweeps.push_back({f.mu, {}});
   for (std::size_t k = 0; k < pts.size(); ++k) {
     SweepOutcome& o = d.sweeps[of[k]].outcome;
     o.results.push_back(std::move(all.results[k]));
     o.failed.push_back(all.failed[k]);
+    o.replicas.push_back(std::move(all.replicas[k]));
   }
   d.computed = all.computed;
   d.cached = all.cached;

@@ -17,10 +17,11 @@ namespace cdrheo::app {
 struct SweepSettings {
   ShearPoint base;                      // N, strain, window, dstrain, tol, ... (nu, mu set per point)
   std::vector<FrictionPoints> frictions;  // packing fractions per friction coefficient, the study's order
+  int replicas = 1;                       // runs of every point, seeds seed, seed + 1, ... (store/replicas.hpp)
   std::string cache_dir = kDefaultCacheDir;
 };
 
-// --N --strain --avg-from --dstrain --tol --max-sweeps --cache, study-aware
+// --N --strain --avg-from --dstrain --tol --max-sweeps --relax --replicas --cache, study-aware
 // (the frictions of the study that the driver's figure draws).
 void add_sweep_options(Cli& cli, SweepSettings& s);
 

@@ -35,6 +35,7 @@ struct Study {
   std::string text;   // every file read, in order (a study may extend another)
   std::uint64_t hash = 0;  // of text
   std::uint64_t seed = 1;
+  int replicas = 1;  // runs of every sweep point (store/replicas.hpp)
   Material material;
   ShearParams shear;  // numerics of every simple-shear run (dstrain, tol, relax, sweep cap, skin)
   struct SingleShear {  // figures 4, 5, 11

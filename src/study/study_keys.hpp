@@ -25,6 +25,7 @@ void study_keys(Bind& b, Study& s) {
   const KeyRange relax{0, 2, true, true}, packing{0, 0.9, true, true}, angle{0, 90, true, true};
   b.text("", "name", s.name, "the study's name (provenance, golden headers)");
   b.count("", "seed", s.seed, 0, "random seed of every point (packings, piles)");
+  b.count("", "replicas", s.replicas, 1, "independent runs of every sweep point, seeds seed, seed + 1, ...");
 
   b.real("material", "mean_radius", s.material.mean_radius, positive, "mean grain radius <R> (length unit)");
   b.real("material", "relative_width", s.material.relative_width, KeyRange{0, 2, false, true},
