@@ -101,6 +101,9 @@ struct InclineResult {
   double bulk_lo = 0, bulk_hi = 0;   // bulk slab centres in [bulk_lo, bulk_hi]
   std::vector<int> bulk_slabs;
   std::map<std::string, measure::MeanError> bulk;  // bulk means of the invariants
+  // The same bulk averages block by block (the series their errors come
+  // from, kept so that another error estimate can be taken from them).
+  std::map<std::string, std::vector<double>> bulk_blocks;
   double T_slope = 0, T_intercept = 0, T_fit_rms = 0;  // linear fit of T(y) in the bulk
   std::int64_t steps = 0;            // after the tilt
   std::size_t blocks = 0;

@@ -168,6 +168,7 @@ void reduce_profiles(const std::vector<measure::ProfileSums>& blocks, double gx,
     measure::MeanError me = measure::block_average(x);
     me.mean = bulk_mean(column(T.value, T.col, name));
     r.bulk[name] = me;
+    r.bulk_blocks[name] = std::move(x);
   }
   fit_bulk_temperature(T.value, r);
   double gd_max = 0;

@@ -155,7 +155,16 @@ void bulk_fields(A&& a, R& r) {
   a.derived("T_intercept", r.T_intercept);
   a.derived("T_fit_rms", r.T_fit_rms);
   a.derived("tan_theta", std::tan(r.point.incline.theta_deg * std::numbers::pi / 180.0));
-  for (auto& [name, me] : r.bulk) mean_error_fields(a, name, me);
+  for (auto& [name, me] : r.bulk) {
+    mean_error_fields(a, name, me);
+    if constexpr (io::is_reader<A>) {
+      a.field(name + "_blocks", r.bulk_blocks[name]);
+    } else {
+      const auto it = r.bulk_blocks.find(name);
+      if (it == r.bulk_blocks.end()) throw Error("incline record: bulk " + name + " has no block series");
+      a.field(name + "_blocks", it->second);
+    }
+  }
 }
 
 // write_incline_point's layout: params, deposition, steady verdict, series,

@@ -72,6 +72,8 @@ app::InclineResult synthetic_steady() {
   r.bulk_slabs = {1, 2};
   r.bulk["nu"] = {0.8125, 0.0005, 40, 2};
   r.bulk["sigma_over_p"] = {0.21875, 0.003, 40, 4};
+  r.bulk_blocks["nu"] = {0.8, 0.825};
+  r.bulk_blocks["sigma_over_p"] = {0.25, 0.1875, 0.21875};
   r.T_slope = -0.0625;
   r.T_intercept = 0.5;
   r.T_fit_rms = 0.001;
@@ -138,6 +140,7 @@ void expect_same_result(const app::InclineResult& a, const app::InclineResult& b
     EXPECT_EQ(m.error, b.bulk.at(k).error) << k;
     EXPECT_EQ(m.n, b.bulk.at(k).n) << k;
     EXPECT_EQ(m.block_size, b.bulk.at(k).block_size) << k;
+    EXPECT_EQ(a.bulk_blocks.at(k), b.bulk_blocks.at(k)) << k;
   }
   const cdrheo::Grains &g = a.snapshot, &h = b.snapshot;
   EXPECT_EQ(g.x, h.x);
@@ -167,6 +170,7 @@ TEST(InclineStore, FullResultRoundTripsBitExact) {
   stopped.status = app::FlowStatus::stopped;
   stopped.profiles = {};
   stopped.bulk.clear();
+  stopped.bulk_blocks.clear();
   stopped.bulk_slabs.clear();
   app::save_incline_result(file, stopped);
   const app::InclineResult back2 = app::load_incline_result(file, stopped.point);
