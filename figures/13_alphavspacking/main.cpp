@@ -26,13 +26,13 @@ int main(int argc, char** argv) {
       }
       const theory::ExponentialFit f = app::fit_alpha_vs_nu(*mu0, fit_max_nu);
       app::write_alpha_fit(h5, "/fit_mu0", f, fit_max_nu);
-      io::write_table(out.file("fit_mu0.dat"), {"a", "a_err", "b", "b_err", "chi2", "dof", "max_nu"},
-                      {{f.a}, {f.a_err}, {f.b}, {f.b_err}, {f.chi2}, {static_cast<double>(f.dof)}, {fit_max_nu}},
+      io::write_table(out.file("fit_mu0.dat"), {"a", "a_err", "b", "b_err", "chi2", "dof", "max_nu", "p_value"},
+                      {{f.a}, {f.a_err}, {f.b}, {f.b_err}, {f.chi2}, {static_cast<double>(f.dof)}, {fit_max_nu}, {f.p_value}},
                       out.header_lines());
       // Fit parameters follow from the golden alpha values; tolerance from their errors.
       out.golden("fit_b", f.b, 0.0, 4 * f.b_err, "fitted exponent; tol = 4 x its standard error");
-      std::fprintf(stderr, "alpha(nu) = %.4g(%.2g) exp(%.4g(%.2g) nu), chi2/dof = %.3g/%d\n", f.a, f.a_err, f.b,
-                   f.b_err, f.chi2, f.dof);
+      std::fprintf(stderr, "alpha(nu) = %.4g(%.2g) exp(%.4g(%.2g) nu), chi2/dof = %.3g/%d (p = %.2g)\n", f.a, f.a_err,
+                   f.b, f.b_err, f.chi2, f.dof, f.p_value);
     };
     return app::run_sweep_figure(cli, {"fig13_alphavspacking", CDRHEO_FIGURE_DIR, {"alpha"}, fit});
   });

@@ -24,6 +24,7 @@ void write_alpha_fit(io::H5Writer& h5, const std::string& group, const theory::E
   h5.attr(group, "b_err", f.b_err);
   h5.attr(group, "chi2", f.chi2);
   h5.attr(group, "dof", f.dof);
+  h5.attr(group, "p_value", f.p_value);
   h5.attr(group, "max_nu", max_nu);
 }
 

@@ -132,6 +132,7 @@ void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnal
   for (const auto& row : f.cov) cov.insert(cov.end(), row.begin(), row.end());
   h5.dataset2d(g + "/covariance", cov, 3, 3);
   h5.attr(g, "chi2", f.chi2);
+  h5.attr(g, "p_value", f.p_value);
   h5.attr(g, "dof", f.dof);
   h5.attr(g, "points", static_cast<int>(a.s.size()));
   h5.attr(g, "outer_iterations", f.outer_iterations);
@@ -213,8 +214,8 @@ std::string summarize_stz(const StzShearAnalysis& a) {
                 "theory vs row-by-row T/p %.3g (%.2g)",
                 a.balance_vs_means.mean_ratio, a.balance_vs_means.rms_pull, a.theory_vs_means.mean_ratio,
                 a.theory_vs_means.rms_pull, a.theory_vs_rows.mean_ratio, a.theory_vs_rows.rms_pull);
-  std::snprintf(buf, sizeof buf, "mu=%g: A=%.4g(%.2g) kappa=%.4g(%.2g) %s chi2/dof=%.3g/%d %s; %s", a.mu, f.p.A,
-                f.err[0], f.p.kappa, f.err[1], zeta, f.chi2, f.dof, limit, closure);
+  std::snprintf(buf, sizeof buf, "mu=%g: A=%.4g(%.2g) kappa=%.4g(%.2g) %s chi2/dof=%.3g/%d (p=%.2g) %s; %s", a.mu, f.p.A,
+                f.err[0], f.p.kappa, f.err[1], zeta, f.chi2, f.dof, f.p_value, limit, closure);
   return buf;
 }
 

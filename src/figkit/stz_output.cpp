@@ -24,7 +24,7 @@ void write_stz_tables(const FigureOutput& out, const std::string& tag, const Stz
                    "balance_means_rms_pull", "theory_means_ratio", "theory_means_rms_pull", "inv_zeta", "inv_zeta_err", "reference_rate",
                    "s_at_reference", "s_at_reference_err", "theory_rows_ratio", "theory_rows_rms_pull", "at_boundary",
                    "inv_zeta_free", "inv_zeta_free_err", "inv_zeta_upper95", "zeta_lower95", "s_star_upper95",
-                   "theta_deg_upper95"},
+                   "theta_deg_upper95", "p_value"},
                   {{a.mu},
                    {f.p.A},
                    {f.err[0]},
@@ -58,7 +58,8 @@ void write_stz_tables(const FigureOutput& out, const std::string& tag, const Stz
                    {f.inv_zeta_upper95},
                    {f.zeta_lower95},
                    {f.s_star_upper95},
-                   {f.theta_star_upper95 * kDegree}},
+                   {f.theta_star_upper95 * kDegree},
+                   {f.p_value}},
                   out.header_lines());
   io::write_table(out.file("stz_shear_" + tag + ".dat"),
                   {"nu", "sigma_over_p", "sigma_over_p_err", "gd_over_sqrtT", "gd_over_sqrtT_err", "sigma_eff",

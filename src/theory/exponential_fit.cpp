@@ -1,5 +1,6 @@
 #include "theory/exponential_fit.hpp"
 
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_fit.h>
 
 #include <cmath>
@@ -30,6 +31,7 @@ ExponentialFit fit_exponential(const std::vector<double>& x, const std::vector<d
   f.cov_ln_a_b = cov01;
   f.chi2 = chi2;
   f.dof = static_cast<int>(lx.size()) - 2;
+  f.p_value = gsl_cdf_chisq_Q(chi2, f.dof);
   return f;
 }
 

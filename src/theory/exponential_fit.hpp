@@ -12,6 +12,7 @@ struct ExponentialFit {
   double cov_ln_a_b = 0;
   double chi2 = 0;
   int dof = 0;
+  double p_value = 0;  // P(chi2_dof >= chi2): the chance of a worse fit if the model and the errors are right
 };
 
 // Needs at least 3 points with y > 0 and sigma_y > 0 (cdrheo::Error otherwise).

@@ -1,6 +1,7 @@
 #include "theory/stz.hpp"
 
 #include <gsl/gsl_blas.h>
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_multifit_nlinear.h>
@@ -498,6 +499,7 @@ StzFit fit_stz(const StzData& d) {
   fit.region = boundary ? StzFitRegion::boundary : StzFitRegion::interior;
   fit.dof = n - (boundary ? 2 : 3);
   fit.chi2 = sol.chi2;
+  fit.p_value = gsl_cdf_chisq_Q(sol.chi2, fit.dof);
   fit.outer_iterations = sol.outer;
   fit.inner_iterations = sol.inner;
   fit.sigma_eff = sol.sigma;

@@ -87,6 +87,7 @@ struct StzFit {
   double inv_zeta_upper95 = 0, zeta_lower95 = 0, s_star_upper95 = 0, theta_star_upper95 = 0;
   double chi2 = 0;        // sum (y - f(s))^2 / sigma_eff^2 at the solution
   int dof = 0;            // points - 3 (boundary: points - 2)
+  double p_value = 0;     // P(chi2_dof >= chi2): the chance of a worse fit if the model and the errors are right
   int outer_iterations = 0;  // effective-variance updates until the parameters stopped moving
   int inner_iterations = 0;  // trust-region steps of the last inner fit
   std::vector<double> sigma_eff;  // per point: sqrt(y_err^2 + (f'(s) s_err)^2)
