@@ -6,7 +6,7 @@ STUDY  ?=
 JOBS   ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build test test-unit figures report golden bench bench-peers bench-precision stress incline-height cluster-test clean
+.PHONY: all deps build test test-unit figures report golden bench bench-peers bench-precision stress incline-height calibration cluster-test clean
 
 all: build
 
@@ -62,6 +62,15 @@ stress: build
 # Incline bulk at H = 25 and 50 <D> (12 deg, mu = 0): bench/results/incline_height.txt.
 incline-height: build
 	$(BUILD)/incline_height --theta 12 --mu 0 --heights 25,50 --threads $(JOBS) --table bench/results/incline_height.txt
+
+# Error bars against replicas (not in `make test`): the replicas of each calibration study
+# (studies/calibration/, CALIBRATION: which) into the cache, then the ratios of their scatter
+# to the reported errors: bench/results/calibration_<study>.txt (docs/errors.md).
+CALIBRATION ?= quick
+calibration: build
+	$(BUILD)/cache_points --study studies/calibration/$(CALIBRATION).toml --threads $(JOBS)
+	$(BUILD)/calibration --study studies/calibration/$(CALIBRATION).toml --threads $(JOBS) --quiet \
+	  --table bench/results/calibration_$(CALIBRATION).txt
 
 # The cluster path for real (not in `make test`): a one-node Slurm of this machine (installs
 # slurm-wlm and munge, as root), the quick points as one array job into a shared cache, the

@@ -110,6 +110,14 @@ if(CDRHEO_BASH)
   endforeach()
 endif()
 
+# The error-bar calibration tool on six tiny replicas (make calibration runs the real studies).
+if(CDRHEO_BASH AND TARGET calibration)
+  add_test(NAME calibration_tiny
+           COMMAND ${CDRHEO_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_calibration.sh
+                   $<TARGET_FILE:calibration> ${CMAKE_CURRENT_SOURCE_DIR}/studies/tiny_calibration.toml)
+  set_tests_properties(calibration_tiny PROPERTIES LABELS cli TIMEOUT 120)
+endif()
+
 # Fast subset of the stability stress table (`make stress` runs the full one).
 if(TARGET shear_bench)
   add_test(NAME stress_fast COMMAND bash ${CMAKE_SOURCE_DIR}/bench/stress.sh ${CMAKE_BINARY_DIR} --fast)

@@ -1,0 +1,152 @@
+// Calibration of the error bars against replicas (make calibration,
+// docs/errors.md): every replica of every sweep point of a calibration
+// study (studies/calibration/), read from the cache (cache_points computes
+// them first) or run, and for each quantity the ratio of the replicas'
+// scatter to the errors reported, for one run and for points of --group
+// replicas, with each within-run error method of analysis/error_estimates.hpp:
+// the pooled ratios in the table, every point's beside it (_points.txt).
+//   calibration --study studies/calibration/quick.toml --group 3 --table bench/results/calibration_quick.txt
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "analysis/calibration.hpp"
+#include "analysis/steady_series.hpp"
+#include "base/error.hpp"
+#include "cli/cli.hpp"
+#include "run/parallel_points.hpp"
+#include "run/solver_trust.hpp"
+#include "store/incline_record.hpp"
+#include "store/replicas.hpp"
+#include "store/shear_sweep.hpp"
+#include "study/cross_geometry_sweeps.hpp"
+#include "study/presets.hpp"
+
+using namespace cdrheo;
+
+namespace {
+
+// One replica to read: a shear or an incline point, and the sample (point) it belongs to.
+struct Task {
+  bool incline = false;
+  app::ShearPoint shear;
+  app::InclinePoint slope;
+  std::string point;
+};
+
+std::vector<Task> tasks_of(const app::CrossGeometrySettings& s) {
+  std::vector<Task> t;
+  char name[96];
+  for (const auto& f : s.incline.frictions)
+    for (app::InclinePoint p : app::angle_sweep(s.incline, f.mu)) {
+      std::snprintf(name, sizeof name, "incline:H=%g:theta=%g:mu=%g", p.pile.H_D, p.incline.theta_deg, p.incline.mu);
+      const std::uint64_t seed = p.seed;
+      for (int r = 0; r < s.incline.replicas; ++r) {
+        p.seed = app::replica_seed(seed, r);
+        t.push_back({true, {}, p, name});
+      }
+    }
+  for (const auto& f : s.shear.frictions)
+    for (app::ShearPoint p : app::density_sweep(s.shear, f.mu)) {
+      std::snprintf(name, sizeof name, "shear:N=%zu:nu=%g:mu=%g", p.n, p.nu, p.shear.mu);
+      const std::uint64_t seed = p.seed;
+      for (int r = 0; r < s.shear.replicas; ++r) {
+        p.seed = app::replica_seed(seed, r);
+        t.push_back({false, p, {}, name});
+      }
+    }
+  return t;
+}
+
+// Per replica: the means and per-method errors of its quantities, or nothing
+// (an incline flow that is not steady and trusted is no sample of the steady value).
+struct Reading {
+  bool usable = false;
+  std::map<std::string, double> mean;
+  std::map<std::string, std::map<app::ErrorMethod, double>> error;
+};
+
+Reading read(const Task& t, const std::string& cache) {
+  Reading out;
+  std::map<std::string, std::vector<double>> series;
+  if (t.incline) {
+    const app::InclineResult r = app::run_or_load_incline_result(t.slope, cache, true);
+    if (r.status != app::FlowStatus::steady || !app::solver_distrust_reason(r.capped_fraction, r.max_overlap_over_D).empty())
+      return out;
+    series = app::incline_bulk_series(r);
+    for (const auto& q : app::calibrated_incline_quantities()) out.mean["incline:" + q] = r.bulk.at(q).mean;
+  } else {
+    app::ShearPointResult r;
+    app::run_or_load_point(t.shear, cache, true, r);
+    if (!app::distrust_reason(r).empty()) return out;
+    series = app::shear_steady_series(r);
+    for (const auto& q : app::calibrated_shear_quantities()) out.mean["shear:" + q] = r.steady.at(q).mean;
+  }
+  for (const auto& [q, x] : series)
+    for (app::ErrorMethod m : app::error_methods()) out.error[(t.incline ? "incline:" : "shear:") + q][m] = app::error_estimate(m, x);
+  out.usable = true;
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return app::run_main("calibration", argc, argv, [](app::Cli& cli) {
+    auto& common = cli.common();
+    app::CrossGeometrySettings s;
+    for (const char* name : {"--out", "--no-plot"}) cli.remove(name);
+    app::add_cross_geometry_options(cli, s);
+    int group = 3;
+    std::string table;
+    cli.add_count("--group", group, 2, "replicas per point of the grouped ratio (the figures' replicas)");
+    cli.add_string("--table", table,
+                   "output table of the pooled ratios, beside it <table>_points.txt with every point's "
+                   "(default bench/results/calibration_<study>.txt)");
+    cli.parse();
+    app::finish_cross_geometry_options(common, s);
+    const std::string study = app::study_of(common).name;
+    if (table.empty()) table = "bench/results/calibration_" + study + ".txt";
+    // Opened before the runs: an unwritable path fails at once.
+    const std::string points_table = table.substr(0, table.rfind(".txt")) + "_points.txt";
+    std::ofstream out(table), points(points_table);
+    if (!out || !points) throw Error("cannot write the tables '" + table + "' and '" + points_table + "'");
+
+    const std::vector<Task> tasks = tasks_of(s);
+    std::vector<Reading> readings(tasks.size());
+    std::size_t done = 0;
+    const auto failed = app::parallel_points(
+        tasks.size(), s.incline.threads, [&](std::size_t k) { readings[k] = read(tasks[k], s.shear.cache_dir); },
+        [&](std::size_t, const std::string&) {
+          if (!common.quiet && ++done % 50 == 0) std::fprintf(stderr, "[calibration] %zu/%zu replicas\n", done, tasks.size());
+        });
+    // One sample per point and quantity, over its usable replicas.
+    std::vector<app::ReplicaSample> samples;
+    std::vector<std::string> header = {"calibration of the error bars, study " + study + ": " + app::describe_inputs(s)};
+    for (std::size_t k = 0; k < tasks.size();) {
+      std::size_t end = k, usable = 0;
+      std::map<std::string, app::ReplicaSample> by_q;
+      for (; end < tasks.size() && tasks[end].point == tasks[k].point; ++end) {
+        if (!failed[end].empty() || !readings[end].usable) continue;
+        ++usable;
+        for (const auto& [q, m] : readings[end].mean) {
+          app::ReplicaSample& smp = by_q[q];
+          smp.point = tasks[k].point;
+          smp.quantity = q;
+          smp.means.push_back(m);
+          for (const auto& [method, e] : readings[end].error.at(q)) smp.errors[method].push_back(e);
+        }
+      }
+      header.push_back(tasks[k].point + ": " + std::to_string(usable) + " of " + std::to_string(end - k) +
+                       " replicas ran steady with trusted solves");
+      for (auto& [q, smp] : by_q) samples.push_back(std::move(smp));
+      k = end;
+    }
+    const app::Calibration c = app::calibrate(samples, group);
+    out << app::calibration_table(c, header, false);
+    points << app::calibration_table(c, header, true);
+    std::printf("%s", app::calibration_table(c, header, false).c_str());
+    return 0;
+  });
+}
