@@ -10,6 +10,9 @@ namespace cdrheo::app {
 void add_cross_geometry_options(Cli& cli, CrossGeometrySettings& s) {
   add_sweep_options(cli, s.shear);
   add_incline_sweep_options(cli, s.incline, false);
+  cli.on_given("--replicas", [&s] { s.replicas_given = true; });
+  cli.set_help("--replicas", "independent runs of every shear and incline sweep point (seeds --seed, --seed + 1, "
+               "...), combined into its value and error; default: the study's, per geometry", "");
   if (s.frictionless_only) {  // nothing frictional to change
     cli.remove("--mu-frictional");
     cli.remove("--thetas-mu");
@@ -22,7 +25,7 @@ void add_cross_geometry_options(Cli& cli, CrossGeometrySettings& s) {
 void finish_cross_geometry_options(const CommonOptions& common, CrossGeometrySettings& s) {
   s.shear.base.seed = common.seed;
   s.incline.cache_dir = s.shear.cache_dir;
-  s.incline.replicas = s.shear.replicas;
+  if (s.replicas_given) s.incline.replicas = s.shear.replicas;
   finish_incline_sweep_options(common, s.incline, &s.shear.frictions);  // one frictional mu for both geometries
   if (s.frictionless_only)
     for (auto* list : {&s.shear.frictions, &s.incline.frictions})

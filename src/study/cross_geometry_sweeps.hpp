@@ -14,8 +14,9 @@ namespace cdrheo::app {
 
 struct CrossGeometrySettings {
   SweepSettings shear;
-  InclineSweepSettings incline;   // shares the shear sweep's --cache and --replicas
+  InclineSweepSettings incline;   // shares the shear sweep's --cache, and its --replicas when given
   bool frictionless_only = false;  // run only the mu = 0 sweeps (figure 9)
+  bool replicas_given = false;     // --replicas: both geometries' (else each its study's)
 };
 
 // Both geometries' sweeps of one friction coefficient (either may be empty:

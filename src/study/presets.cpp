@@ -47,7 +47,7 @@ void apply_sweep_preset(const Study& s, SweepSettings& sw, const std::string& fi
   sw.base.sample_every = s.density.sample_every;
   sw.base.snapshots = s.density.snapshots;
   sw.frictions = points_of(s, figure, &StudyFriction::densities);
-  sw.replicas = s.replicas;
+  sw.replicas = s.density.replicas;
 }
 
 // ---- Incline -----------------------------------------------------------------
@@ -62,7 +62,7 @@ void apply_incline_sweep_preset(const Study& s, InclineSweepSettings& sw, const 
   sw.base.t_avg = s.angle.t_avg;
   sw.base.t_max = s.angle.t_max;
   sw.frictions = points_of(s, figure, &StudyFriction::angles);
-  sw.replicas = s.replicas;
+  sw.replicas = s.angle.replicas;
   // The defaults of --thetas-mu0, --thetas-mu and --mu-frictional.
   const FrictionPoints* f0 = find_friction(sw.frictions, 0.0);
   sw.thetas_mu0_text = f0 ? number_list_text(f0->values) : "";

@@ -35,7 +35,6 @@ struct Study {
   std::string text;   // every file read, in order (a study may extend another)
   std::uint64_t hash = 0;  // of text
   std::uint64_t seed = 1;
-  int replicas = 1;  // runs of every sweep point (store/replicas.hpp)
   Material material;
   ShearParams shear;  // numerics of every simple-shear run (dstrain, tol, relax, sweep cap, skin)
   struct SingleShear {  // figures 4, 5, 11
@@ -46,10 +45,12 @@ struct Study {
     std::size_t n = 0;
     double strain = 0, avg_from = 0;
     int sample_every = 0, snapshots = 0;
+    int replicas = 1;  // runs of every point (store/replicas.hpp)
   } density;
   InclinePoint incline;  // pile, numerics, protocol; theta and mu: the point of figures 2, 8
   struct AngleSweep {    // figures 9, 10, 14: the incline's protocol with these windows
     double t_avg = 0, t_max = 0;
+    int replicas = 1;  // runs of every point (store/replicas.hpp)
   } angle;
   std::vector<StudyFriction> frictions;  // in the file's order
   // [figures]: which frictions a figure draws where not every entry's

@@ -25,7 +25,6 @@ void study_keys(Bind& b, Study& s) {
   const KeyRange relax{0, 2, true, true}, packing{0, 0.9, true, true}, angle{0, 90, true, true};
   b.text("", "name", s.name, "the study's name (provenance, golden headers)");
   b.count("", "seed", s.seed, 0, "random seed of every point (packings, piles)");
-  b.count("", "replicas", s.replicas, 1, "independent runs of every sweep point, seeds seed, seed + 1, ...");
 
   b.real("material", "mean_radius", s.material.mean_radius, positive, "mean grain radius <R> (length unit)");
   b.real("material", "relative_width", s.material.relative_width, KeyRange{0, 2, false, true},
@@ -49,6 +48,7 @@ void study_keys(Bind& b, Study& s) {
   b.real("density_sweep", "avg_from", s.density.avg_from, nonneg, "start of the steady window (strain)");
   b.count("density_sweep", "sample_every", s.density.sample_every, 1, "steps per series row");
   b.count("density_sweep", "snapshots", s.density.snapshots, 0, "configurations kept per point");
+  b.count("density_sweep", "replicas", s.density.replicas, 1, "independent runs of every point, seeds seed, seed + 1, ...");
 
   b.real("incline", "theta", q.incline.theta_deg, angle, "angle of the point of figures 2 and 8 (degrees)");
   b.real("incline", "mu", q.incline.mu, nonneg, "friction coefficient of the point of figures 2 and 8");
@@ -81,6 +81,7 @@ void study_keys(Bind& b, Study& s) {
 
   b.real("angle_sweep", "t_max", s.angle.t_max, positive, "t_max of the angle sweeps' points");
   b.real("angle_sweep", "t_avg", s.angle.t_avg, positive, "t_avg of the angle sweeps' points");
+  b.count("angle_sweep", "replicas", s.angle.replicas, 1, "independent runs of every point, seeds seed, seed + 1, ...");
 }
 
 }  // namespace cdrheo::app

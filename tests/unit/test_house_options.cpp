@@ -136,6 +136,24 @@ TEST(HouseOptions, FrictionOptionsNeedOneFrictionalEntry) {
   EXPECT_EQ(cdrheo::app::angle_sweep(s.incline, 0.8).at(0).incline.theta_deg, 30);
 }
 
+// Each geometry runs its study's replicas; a given --replicas sets both.
+TEST(HouseOptions, ReplicasPerGeometryAndOneOptionForBoth) {
+  const std::string file = cdrheo::test_files::fresh_temp_dir("replicas").string() + "/r.toml";
+  {
+    std::ofstream f(file);
+    f << "extends = \"quick\"\n[density_sweep]\nreplicas = 2\n[angle_sweep]\nreplicas = 3\n";
+  }
+  const auto study = cross_geometry({"--study", file});
+  EXPECT_EQ(study.shear.replicas, 2);
+  EXPECT_EQ(study.incline.replicas, 3);
+  const auto given = cross_geometry({"--study", file, "--replicas", "5"});
+  EXPECT_EQ(given.shear.replicas, 5);
+  EXPECT_EQ(given.incline.replicas, 5);
+  const auto quick = cross_geometry({});
+  EXPECT_EQ(quick.shear.replicas, 1);
+  EXPECT_EQ(quick.incline.replicas, 1);
+}
+
 // A drifting verdict is taken over [t_steady, t_steady + t_avg]: t_max
 // cannot change it. Its advice names t_min and t_avg, in the single-run
 // spelling and the sweep drivers' one, and both drivers offer what it names.
