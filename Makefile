@@ -63,13 +63,13 @@ stress: build
 incline-height: build
 	$(BUILD)/incline_height --theta 12 --mu 0 --heights 25,50 --threads $(JOBS) --table bench/results/incline_height.txt
 
-# Error bars against replicas (not in `make test`): the replicas of each calibration study
-# (studies/calibration/, CALIBRATION: which) into the cache, then the ratios of their scatter
-# to the reported errors: bench/results/calibration_<study>.txt (docs/errors.md).
+# Error bars against replicas (not in `make test`): every replica of a calibration study
+# (studies/calibration/, CALIBRATION: quick, quick_long, paper or paper_incline), run or read
+# from the cache, and the ratios of their scatter to the reported errors:
+# bench/results/calibration_<CALIBRATION>.txt (docs/errors.md).
 CALIBRATION ?= quick
 calibration: build
-	$(BUILD)/cache_points --study studies/calibration/$(CALIBRATION).toml --threads $(JOBS)
-	$(BUILD)/calibration --study studies/calibration/$(CALIBRATION).toml --threads $(JOBS) --quiet \
+	$(BUILD)/calibration --study studies/calibration/$(CALIBRATION).toml --threads $(JOBS) \
 	  --table bench/results/calibration_$(CALIBRATION).txt
 
 # The cluster path for real (not in `make test`): a one-node Slurm of this machine (installs

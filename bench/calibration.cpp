@@ -1,12 +1,17 @@
 // Calibration of the error bars against replicas (make calibration,
 // docs/errors.md): every replica of every sweep point of a calibration
-// study (studies/calibration/), read from the cache (cache_points computes
-// them first) or run, and for each quantity the ratio of the replicas'
+// study (studies/calibration/), run (costliest first, over --threads) or
+// read from the cache, and for each quantity the ratio of the replicas'
 // scatter to the errors reported, for one run and for points of --group
 // replicas, with each within-run error method of analysis/error_estimates.hpp:
-// the pooled ratios in the table, every point's beside it (_points.txt).
+// the pooled ratios in the table, every point's beside it (_points.txt),
+// and every replica's mean and errors (.samples: the calibration can be
+// redone from it without the cache).
 //   calibration --study studies/calibration/quick.toml --group 3 --table bench/results/calibration_quick.txt
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <tuple>
 #include <fstream>
 #include <mutex>
 #include <string>
@@ -16,6 +21,7 @@
 #include "analysis/steady_series.hpp"
 #include "base/error.hpp"
 #include "cli/cli.hpp"
+#include "io/progress.hpp"
 #include "run/parallel_points.hpp"
 #include "run/solver_trust.hpp"
 #include "store/incline_record.hpp"
@@ -58,6 +64,19 @@ std::vector<Task> tasks_of(const app::CrossGeometrySettings& s) {
       }
     }
   return t;
+}
+
+// Incline replicas first, then the shear ones from the highest friction and
+// density down (the costliest first, so that no core idles at the end).
+std::vector<std::size_t> costliest_first(const std::vector<Task>& tasks) {
+  std::vector<std::size_t> order(tasks.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  auto cost = [&](std::size_t k) {
+    const Task& t = tasks[k];
+    return t.incline ? std::make_tuple(1, 0.0, 0.0) : std::make_tuple(0, t.shear.shear.mu, t.shear.nu);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  return order;
 }
 
 // Per replica: the means and per-method errors of its quantities, or nothing
@@ -109,17 +128,26 @@ int main(int argc, char** argv) {
     const std::string study = app::study_of(common).name;
     if (table.empty()) table = "bench/results/calibration_" + study + ".txt";
     // Opened before the runs: an unwritable path fails at once.
-    const std::string points_table = table.substr(0, table.rfind(".txt")) + "_points.txt";
-    std::ofstream out(table), points(points_table);
-    if (!out || !points) throw Error("cannot write the tables '" + table + "' and '" + points_table + "'");
+    const std::string stem = table.substr(0, table.rfind(".txt"));
+    std::ofstream out(table), points(stem + "_points.txt"), raw(stem + ".samples");
+    if (!out || !points || !raw) throw Error("cannot write the tables '" + table + "' and " + stem + "_*.txt");
 
     const std::vector<Task> tasks = tasks_of(s);
+    const std::vector<std::size_t> order = costliest_first(tasks);
     std::vector<Reading> readings(tasks.size());
+    std::vector<std::string> failed(tasks.size());
     std::size_t done = 0;
-    const auto failed = app::parallel_points(
-        tasks.size(), s.incline.threads, [&](std::size_t k) { readings[k] = read(tasks[k], s.shear.cache_dir); },
-        [&](std::size_t, const std::string&) {
-          if (!common.quiet && ++done % 50 == 0) std::fprintf(stderr, "[calibration] %zu/%zu replicas\n", done, tasks.size());
+    const auto start = std::chrono::steady_clock::now();
+    app::parallel_points(
+        tasks.size(), s.incline.threads,
+        [&](std::size_t k) { readings[order[k]] = read(tasks[order[k]], s.shear.cache_dir); },
+        [&](std::size_t k, const std::string& why) {
+          failed[order[k]] = why;
+          if (common.quiet) return;
+          const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          ++done;
+          std::fprintf(stderr, "[calibration] %zu/%zu %s%s\n", done, tasks.size(), tasks[order[k]].point.c_str(),
+                       app::eta_suffix(t, done, tasks.size()).c_str());
         });
     // One sample per point and quantity, over its usable replicas.
     std::vector<app::ReplicaSample> samples;
@@ -144,6 +172,7 @@ int main(int argc, char** argv) {
       k = end;
     }
     const app::Calibration c = app::calibrate(samples, group);
+    raw << app::samples_table(samples, header);
     out << app::calibration_table(c, header, false);
     points << app::calibration_table(c, header, true);
     std::printf("%s", app::calibration_table(c, header, false).c_str());

@@ -147,4 +147,25 @@ std::string calibration_table(const Calibration& c, const std::vector<std::strin
   return out;
 }
 
+std::string samples_table(const std::vector<ReplicaSample>& samples, const std::vector<std::string>& header) {
+  std::string out;
+  for (const auto& h : header) out += "# " + h + "\n";
+  out += "# point quantity replica mean";
+  for (ErrorMethod m : error_methods()) out += " err_" + to_string(m);
+  out += "\n";
+  char line[128];
+  for (const ReplicaSample& s : samples)
+    for (std::size_t r = 0; r < s.means.size(); ++r) {
+      out += s.point + " " + s.quantity + " " + std::to_string(r);
+      std::snprintf(line, sizeof line, " %.17g", s.means[r]);
+      out += line;
+      for (ErrorMethod m : error_methods()) {
+        std::snprintf(line, sizeof line, " %.17g", s.errors.at(m)[r]);
+        out += line;
+      }
+      out += "\n";
+    }
+  return out;
+}
+
 }  // namespace cdrheo::app

@@ -61,4 +61,8 @@ Calibration calibrate(const std::vector<ReplicaSample>& samples, int group);
 // Names hold no blank (e.g. "shear:N=400:nu=0.77:mu=0", "shear:T_over_gd2").
 std::string calibration_table(const Calibration& c, const std::vector<std::string>& header, bool per_point);
 
+// Every replica of every sample: point, quantity, replica, mean and the
+// error of each method (%.17g), in the same text-table format.
+std::string samples_table(const std::vector<ReplicaSample>& samples, const std::vector<std::string>& header);
+
 }  // namespace cdrheo::app
