@@ -19,6 +19,15 @@
 
 using namespace cdrheo;
 
+namespace {
+
+std::string errors_text(int replicas) {
+  return replicas > 1 ? "errors combined over " + std::to_string(replicas) + " replicas per height"
+                      : "block-averaging errors of one run each";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   return app::run_main("incline_height", argc, argv, [](app::Cli& cli) {
     auto& common = cli.common();
@@ -64,10 +73,7 @@ int main(int argc, char** argv) {
     for (const auto& p : o.points)
       out << "# H = " << p.H_D << ": " << (p.failed.empty() ? app::to_string(p.status) : "failed") << ": " << p.message
           << "\n";
-    out << "# z = (value(H) - value(H_ref)) / sqrt(err(H)^2 + err(H_ref)^2), errors "
-        << (s.replicas > 1 ? "combined over " + std::to_string(s.replicas) + " replicas per height"
-                           : std::string("block-averaging errors of one run each"))
-        << "\n";
+    out << "# z = (value(H) - value(H_ref)) / sqrt(err(H)^2 + err(H_ref)^2), " << errors_text(s.replicas) << "\n";
     out << "# quantity";
     for (const auto& p : o.points) out << "  H" << p.H_D << " err";
     for (std::size_t k = 1; k < o.points.size(); ++k) out << "  z_H" << o.points[k].H_D;

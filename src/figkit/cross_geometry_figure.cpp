@@ -1,6 +1,7 @@
 #include "figkit/cross_geometry_figure.hpp"
 #include "cli/not_drawn.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -36,9 +37,7 @@ void golden_incline_sweep(FigureOutput& out, const InclineSweepOutcome& o, const
     if (!p.steady()) continue;
     for (const auto& q : quantities) {
       std::snprintf(key, sizeof key, "incline_%s_theta%g_%s", tag.c_str(), p.theta_deg, q.c_str());
-      // Figure 8 measured seed-to-seed scatter up to 3x the block SE for the
-      // same strip (slow collective fluctuations): golden_steady's inflation.
-      out.golden_steady(key, p.bulk.at(q));
+      out.golden_steady(key, p.bulk.at(q), std::max<std::size_t>(1, p.replicas.size()));
     }
   }
 }

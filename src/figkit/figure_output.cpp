@@ -121,11 +121,20 @@ void FigureOutput::golden_exact(const std::string& key, double value, double rel
   golden(key, value, rel_tol, 0.0, "exact trajectory; " + why);
 }
 
-void FigureOutput::golden_steady(const std::string& key, const measure::MeanError& me) {
-  constexpr double k = 4.0, inflation = 3.0;
+void FigureOutput::golden_steady(const std::string& key, const measure::MeanError& me, std::size_t replicas) {
   char why[240];
+  if (replicas >= 2) {
+    std::snprintf(why, sizeof why,
+                  "steady mean of %zu replicas; tol = 6 x its error %.3g (replica scatter and within-run errors, "
+                  "calibrated: bench/results/calibration_quick.txt)",
+                  replicas, me.error);
+    golden(key, me.mean, 0.0, 6.0 * me.error, why);
+    return;
+  }
+  constexpr double k = 4.0, inflation = 3.0;
   std::snprintf(why, sizeof why,
-                "steady mean of %zu samples; tol = 4 x (3 x block SE = %.3g): replicas scatter 3x the block SE (measured)",
+                "steady mean of one run, %zu samples; tol = 4 x (3 x block SE = %.3g): one quick run's block SE is "
+                "up to 1.8x too small (make calibration)",
                 me.n, inflation * me.error);
   golden(key, me.mean, 0.0, k * inflation * me.error, why);
 }

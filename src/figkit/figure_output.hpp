@@ -39,12 +39,14 @@ class FigureOutput {
   // A value from a short exact trajectory: deterministic, so only round-off
   // (amplified by the chaotic dynamics over the window) may change it.
   void golden_exact(const std::string& key, double value, double rel_tol, const std::string& why);
-  // A steady-state mean: tolerance 4 standard errors, the block-averaging
-  // error inflated by 3. Measured: independent runs of the quick presets
-  // (other seeds or solver settings, N = 400, nu = 0.79) scatter 3x more
-  // than the blocking error of one run says: the runs are too short for the
-  // blocking to reach its plateau near jamming.
-  void golden_steady(const std::string& key, const measure::MeanError& me);
+  // A steady-state mean of `replicas` runs. Two or more: tolerance 6 x the
+  // error of their mean (measure/replica_mean.hpp), which `make calibration`
+  // measured against independent 3-replica means (bench/results/
+  // calibration_quick.txt): 6 such errors are >= 3.8 SD of the difference of
+  // two independent means at the worst point measured. One run: 4 x (3 x
+  // its block-averaging error), the within-run errors of one quick run
+  // being up to 1.8x too small (same table).
+  void golden_steady(const std::string& key, const measure::MeanError& me, std::size_t replicas = 1);
 
   // A value the plot labels itself with (the nu and mu run, ...): a line
   // "name = value" of plot_values.gp, which plot.gp loads.

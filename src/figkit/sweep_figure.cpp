@@ -1,6 +1,7 @@
 #include "figkit/sweep_figure.hpp"
 #include "cli/not_drawn.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -16,7 +17,7 @@ void golden_sweep_points(FigureOutput& out, const SweepOutcome& o, const std::ve
     for (const auto& q : quantities) {
       char key[96];
       std::snprintf(key, sizeof key, "%s_%s_nu%.3f", q.c_str(), tag.c_str(), o.results[k].point.nu);
-      out.golden_steady(key, o.results[k].steady.at(q));
+      out.golden_steady(key, o.results[k].steady.at(q), std::max<std::size_t>(1, o.replicas[k].size()));
     }
 }
 
@@ -28,10 +29,10 @@ int run_sweep_figure(Cli& cli, const SweepFigure& fig) {
   s.base.seed = common.seed;
   if (s.frictions.empty()) throw NotDrawn("the study gives this figure no shear densities");
   const auto t0 = std::chrono::steady_clock::now();
-  char inputs[256];
-  std::snprintf(inputs, sizeof inputs, "N=%zu strain=%g window=[%g,%g] dstrain=%g tol=%g points=%s (%s)", s.base.n,
-                s.base.strain, s.base.avg_from, s.base.strain, s.base.shear.dstrain, s.base.shear.tol,
-                point_counts_text(s.frictions).c_str(), friction_list_text(s.frictions).c_str());
+  char inputs[320];
+  std::snprintf(inputs, sizeof inputs, "N=%zu strain=%g window=[%g,%g] dstrain=%g tol=%g points=%s (%s) replicas=%d",
+                s.base.n, s.base.strain, s.base.avg_from, s.base.strain, s.base.shear.dstrain, s.base.shear.tol,
+                point_counts_text(s.frictions).c_str(), friction_list_text(s.frictions).c_str(), s.replicas);
   FigureOutput out(cli, fig.name, inputs, fig.figure_dir);
 
   const SweepOptions so = sweep_run_options(s, common, fig.name.substr(0, 5));

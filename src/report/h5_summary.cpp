@@ -108,6 +108,9 @@ bool is_fit_group(const std::string& group) {
 }
 
 void walk(const H5Reader& h5, const std::string& group, std::size_t max_rows, H5Summary& s) {
+  if (const std::size_t slash = group.rfind('/');
+      group.substr(slash + 1) == "replicas" && h5.has_attr(group, "count"))
+    s.replicas.emplace_back(slash == 0 ? "/" : group.substr(0, slash), static_cast<long>(h5.attr_double(group, "count")));
   collect_values(h5, group, s);
   if (is_fit_group(group)) {
     FitGroup f{group, {}};

@@ -38,6 +38,8 @@ struct H5Summary {
   std::vector<ErrorTable> tables;
   std::vector<FitGroup> fits;
   std::vector<std::string> warnings;  // "trusted = 0" flags and their reasons
+  // Sweep groups whose points combine replicas: the group and the replicas per point.
+  std::vector<std::pair<std::string, long>> replicas;
 };
 
 // Throws cdrheo::Error if the file cannot be read. Tables longer than

@@ -149,6 +149,16 @@ std::string provenance_line(const FigureRun& run) {
   return s;
 }
 
+// How many runs each drawn point combines.
+std::string replicas_line(const FigureRun& run) {
+  if (!run.summary) return "";
+  if (run.summary->replicas.empty()) return "<p class=\"prov\">Each point drawn is one run.</p>\n";
+  std::string s = "<p class=\"prov\">Replicas per point:";
+  for (const auto& [group, count] : run.summary->replicas)
+    s += " " + std::to_string(count) + " in <code>" + escape(group) + "</code>";
+  return s + " (each point: their mean; its error combines their scatter and their own errors).</p>\n";
+}
+
 struct PageState {
   const ReportInputs& in;
   ReportOutcome outcome;
@@ -174,7 +184,7 @@ void run_block(const FigureRun& run, PageState& p) {
     s += "<p class=\"missing\"><b>The last run failed:</b> " + escape(*run.last_failure) +
          " Whatever is shown here is from an earlier run (see its provenance).</p>\n";
   for (const auto& w : run.not_drawn) s += "<p class=\"warn\"><b>Not drawn from this study:</b> " + escape(w) + "</p>\n";
-  s += provenance_line(run) + golden_html(run.golden);
+  s += provenance_line(run) + replicas_line(run) + golden_html(run.golden);
   if (run.golden.state == S::pass) ++p.outcome.golden_pass;
   if (run.golden.state == S::fail || run.golden.state == S::error) ++p.outcome.golden_fail;
   if (!run.summary_error.empty()) s += "<p class=\"missing\">HDF5: " + escape(run.summary_error) + "</p>\n";
