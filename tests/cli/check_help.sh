@@ -3,15 +3,15 @@
 # every option line shows its default ("[...]"). Figure drivers and any tool
 # that takes --preset must also list the common options --preset --out
 # --seed --threads --quiet; the others (report, layout check, golden_compare)
-# need no preset or seed. The tools that write only the point cache
-# (cache_points) list all of them but --out, which they
-# must not offer (it would be ignored); the single-run incline programs
+# need no preset or seed. The tools that write no output folder
+# (cache_points: only the point cache; calibration: its --table) list all
+# of them but --out, which they must not offer (it would be ignored); the single-run incline programs
 # (figures 2 and 8, incline_precision) run serially: all of them but --threads, which they must not offer.
 # Usage: tests/cli/check_help.sh BUILD_DIR
 set -uo pipefail
 build=${1:?build dir}
 common=(--preset --out --seed --threads --quiet)
-cache_only=" cache_points "
+cache_only=" cache_points calibration "
 serial=" fig02_toruspic fig08_inclineprofs incline_precision "
 fail=0 n=0
 while read -r exe; do
@@ -26,7 +26,7 @@ while read -r exe; do
       listed=0
       grep -q -E -- "(^|[ ,])$opt( |,|=|$)" <<<"$help" && listed=1
       if [ "$opt" = --out ] && [[ "$cache_only" == *" $name "* ]]; then
-        [ "$listed" -eq 0 ] || { echo "check_help: $name writes only the cache but offers --out"; fail=1; }
+        [ "$listed" -eq 0 ] || { echo "check_help: $name writes no output folder but offers --out"; fail=1; }
       elif [ "$opt" = --threads ] && [[ "$serial" == *" $name "* ]]; then
         [ "$listed" -eq 0 ] || { echo "check_help: $name runs serially but offers --threads"; fail=1; }
       elif [ "$listed" -eq 0 ]; then

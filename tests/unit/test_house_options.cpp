@@ -21,6 +21,7 @@
 #include "run/incline_messages.hpp"
 #include "study/cross_geometry_sweeps.hpp"
 #include "study/incline_options.hpp"
+#include "study/study.hpp"
 #include "test_files.hpp"
 
 namespace {
@@ -149,9 +150,11 @@ TEST(HouseOptions, ReplicasPerGeometryAndOneOptionForBoth) {
   const auto given = cross_geometry({"--study", file, "--replicas", "5"});
   EXPECT_EQ(given.shear.replicas, 5);
   EXPECT_EQ(given.incline.replicas, 5);
+  // The shipped quick study's own counts when nothing is given.
   const auto quick = cross_geometry({});
-  EXPECT_EQ(quick.shear.replicas, 1);
-  EXPECT_EQ(quick.incline.replicas, 1);
+  const cdrheo::app::Study& q = cdrheo::app::load_study(cdrheo::app::studies_dir() + "/quick.toml");
+  EXPECT_EQ(quick.shear.replicas, q.density.replicas);
+  EXPECT_EQ(quick.incline.replicas, q.angle.replicas);
 }
 
 // A drifting verdict is taken over [t_steady, t_steady + t_avg]: t_max
