@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Regenerates golden/<figure>.golden from the quick preset of every driver
-# (or of the drivers named). A deliberate act: review `git diff golden/`
-# before committing. Never part of `make test`.
+# Regenerates golden/<figure>.golden from the golden study
+# (tests/golden/study.toml: the quick study with one run per incline point)
+# of every driver (or of the drivers named). A deliberate act: review
+# `git diff golden/` before committing. Never part of `make test`.
 # Usage: paper_scripts/regen_golden.sh BUILD_DIR [figNN_name ...]
 set -euo pipefail
 build=${1:?build dir}; shift
@@ -12,7 +13,7 @@ fi
 for n in "${names[@]}"; do
   out="$build/golden_regen/$n"
   rm -rf "$out"; mkdir -p "$out"
-  "$build/$n" --preset quick --out "$out" --no-plot --quiet
+  "$build/$n" --study "$top/tests/golden/study.toml" --out "$out" --no-plot --quiet
   "$build/golden_compare" --promote "$out/golden_candidate.golden" "$top/golden/$n.golden"
   echo "golden: wrote golden/$n.golden"
 done

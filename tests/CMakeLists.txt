@@ -1,6 +1,7 @@
 # Golden comparisons: one CTest per reviewed reference golden/<figure>.golden
-# whose driver exists. The driver runs its quick preset into a fresh folder
-# and golden_compare checks every stored value against its stored tolerance.
+# whose driver exists. The driver runs the golden study (golden/study.toml:
+# the quick study, one run per incline point) into a fresh folder and
+# golden_compare checks every stored value against its stored tolerance.
 file(GLOB CDRHEO_GOLDEN_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/golden/*.golden)
 foreach(ref ${CDRHEO_GOLDEN_FILES})
   get_filename_component(name ${ref} NAME_WE)  # e.g. fig04_scaledledata
@@ -8,6 +9,7 @@ foreach(ref ${CDRHEO_GOLDEN_FILES})
     add_test(NAME golden_${name}
              COMMAND ${CMAKE_COMMAND} -DDRIVER=$<TARGET_FILE:${name}> -DOUTDIR=${CMAKE_BINARY_DIR}/golden_out/${name}
                      -DREFERENCE=${ref} -DCOMPARE=$<TARGET_FILE:golden_compare>
+                     -DSTUDY=${CMAKE_CURRENT_SOURCE_DIR}/golden/study.toml
                      -P ${CMAKE_SOURCE_DIR}/tests/golden/run_golden.cmake)
     # The report and HDF5 layout tests read these outputs (fixture golden_outputs).
     set_tests_properties(golden_${name} PROPERTIES LABELS golden TIMEOUT 600 FIXTURES_SETUP golden_outputs)

@@ -42,10 +42,11 @@ class FigureOutput {
   // A steady-state mean of `replicas` runs. Two or more: tolerance 6 x the
   // error of their mean (measure/replica_mean.hpp), which `make calibration`
   // measured against independent 3-replica means (bench/results/
-  // calibration_quick.txt): 6 such errors are >= 3.8 SD of the difference of
-  // two independent means at the worst point measured. One run: 4 x (3 x
+  // calibration_quick.txt): 6 such errors are 4.2 SD of the difference of
+  // two independent means where the errors are honest, 2.5 SD at the worst
+  // point measured (ratio 1.71). One run: 4 x (3 x
   // its block-averaging error), the within-run errors of one quick run
-  // being up to 1.8x too small (same table).
+  // being up to 1.8x too small pooled over points, 2.2x at the worst point.
   void golden_steady(const std::string& key, const measure::MeanError& me, std::size_t replicas = 1);
 
   // A value the plot labels itself with (the nu and mu run, ...): a line

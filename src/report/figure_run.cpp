@@ -58,14 +58,16 @@ GoldenStatus golden_status(const FigureRun& run, const fs::path& golden_dir) {
     g.note = "no reviewed " + reference.filename().string() + " (make golden FIGS=" + run.program + ")";
     return g;
   }
-  if (run.preset != "quick") {
-    g.state = GoldenStatus::State::not_compared;
-    g.note = "preset " + (run.preset.empty() ? std::string("unknown") : run.preset) +
-             ": golden files pin the quick preset";
-    return g;
-  }
   try {
     const auto ref = io::read_golden(reference.string());
+    // The golden files pin one study (tests/golden/study.toml); another study's values are not theirs.
+    const std::string pinned = golden_study(ref);
+    if (run.preset != pinned) {
+      g.state = GoldenStatus::State::not_compared;
+      g.note = "study " + (run.preset.empty() ? std::string("unknown") : run.preset) + ": the golden files pin the study " +
+               (pinned.empty() ? std::string("(not named)") : "'" + pinned + "'") + " (make test runs it)";
+      return g;
+    }
     g.keys = ref.entries.size();
     g.mismatches = io::compare_golden(ref, io::read_golden(candidate.string()));
     g.state = g.mismatches.empty() ? GoldenStatus::State::pass : GoldenStatus::State::fail;
@@ -77,6 +79,15 @@ GoldenStatus golden_status(const FigureRun& run, const fs::path& golden_dir) {
 }
 
 }  // namespace
+
+std::string golden_study(const io::GoldenFile& f) {
+  for (const std::string& h : f.header)
+    if (h.rfind("inputs: preset=", 0) == 0) {
+      const std::string rest = h.substr(15);
+      return rest.substr(0, rest.find(' '));
+    }
+  return "";
+}
 
 std::string golden_summary(const GoldenStatus& g) {
   using S = GoldenStatus::State;

@@ -19,6 +19,10 @@ struct GoldenStatus {
   std::string note;                       // why not compared, or the error
 };
 
+// The study a golden file pins: NAME of its "inputs: preset=NAME" header
+// line ("" if it has none).
+std::string golden_study(const io::GoldenFile& f);
+
 // "pass (12 keys)", "FAIL (2 of 12 keys)", "no reference", ...
 std::string golden_summary(const GoldenStatus& status);
 
@@ -51,8 +55,8 @@ inline constexpr const char* kNotDrawnFile = "not_drawn.txt";
 std::vector<std::filesystem::path> find_figure_folders(const std::filesystem::path& out_root);
 
 // Reads one folder. golden_dir holds <program>.golden; the comparison is the
-// one golden_compare makes (io::compare_golden), done only for the quick
-// preset that the golden files pin.
+// one golden_compare makes (io::compare_golden), done only for a run of the
+// study the golden files pin (golden_study: tests/golden/study.toml).
 FigureRun read_figure_run(const std::filesystem::path& dir, const std::filesystem::path& golden_dir);
 
 }  // namespace cdrheo::report

@@ -33,7 +33,7 @@ check() {  # case name, driver, options...
 check single_mu0 fig05_soverpandeoversqrtTvsshear --N 900 --strain 0.3 --avg-from 0.1
 check single_mu0.4 fig05_soverpandeoversqrtTvsshear --N 900 --mu 0.4 --nu 0.78 --strain 0.2 --avg-from 0.1
 # A sweep of both frictions, points run in parallel and cached.
-check sweep fig13_alphavspacking --N 100 --strain 0.3 --avg-from 0.1 --cache @CACHE@
+check sweep fig13_alphavspacking --N 100 --strain 0.3 --avg-from 0.1 --replicas 2 --cache @CACHE@
 # The comparison itself must be able to fail: another seed gives other bytes.
 "$build/fig05_soverpandeoversqrtTvsshear" --N 900 --strain 0.3 --avg-from 0.1 --seed 2 --out "$work/seed2" --quiet --no-plot
 if cmp -s "$work/seed2/fig05_soverpandeoversqrtTvsshear.h5" "$work/single_mu0/t1/fig05_soverpandeoversqrtTvsshear.h5"; then

@@ -1,8 +1,9 @@
-# Runs one golden case (cmake -P): the figure driver on the quick preset, then
-# golden_compare of its candidate against the reviewed reference.
+# Runs one golden case (cmake -P): the figure driver on the golden study
+# (tests/golden/study.toml), then golden_compare of its candidate against the
+# reviewed reference.
 #   cmake -DDRIVER=<figure exe> -DOUTDIR=<dir> -DREFERENCE=<file.golden>
-#         -DCOMPARE=<golden_compare exe> -P run_golden.cmake
-foreach(var DRIVER OUTDIR REFERENCE COMPARE)
+#         -DCOMPARE=<golden_compare exe> -DSTUDY=<study.toml> -P run_golden.cmake
+foreach(var DRIVER OUTDIR REFERENCE COMPARE STUDY)
   if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
     message(FATAL_ERROR "run_golden.cmake: -D${var}=... is required")
   endif()
@@ -15,7 +16,7 @@ endif()
 file(REMOVE_RECURSE "${OUTDIR}")
 file(MAKE_DIRECTORY "${OUTDIR}")
 
-execute_process(COMMAND "${DRIVER}" --preset quick --out "${OUTDIR}" --no-plot --quiet
+execute_process(COMMAND "${DRIVER}" --study "${STUDY}" --out "${OUTDIR}" --no-plot --quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${DRIVER} failed (exit ${rc}):\n${out}")
