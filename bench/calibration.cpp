@@ -46,22 +46,14 @@ std::vector<Task> tasks_of(const app::CrossGeometrySettings& s) {
   std::vector<Task> t;
   char name[96];
   for (const auto& f : s.incline.frictions)
-    for (app::InclinePoint p : app::angle_sweep(s.incline, f.mu)) {
+    for (const app::InclinePoint& p : app::replica_tasks(app::angle_sweep(s.incline, f.mu), s.incline.replicas)) {
       std::snprintf(name, sizeof name, "incline:H=%g:theta=%g:mu=%g", p.pile.H_D, p.incline.theta_deg, p.incline.mu);
-      const std::uint64_t seed = p.seed;
-      for (int r = 0; r < s.incline.replicas; ++r) {
-        p.seed = app::replica_seed(seed, r);
-        t.push_back({true, {}, p, name});
-      }
+      t.push_back({true, {}, p, name});
     }
   for (const auto& f : s.shear.frictions)
-    for (app::ShearPoint p : app::density_sweep(s.shear, f.mu)) {
+    for (const app::ShearPoint& p : app::replica_tasks(app::density_sweep(s.shear, f.mu), s.shear.replicas)) {
       std::snprintf(name, sizeof name, "shear:N=%zu:nu=%g:mu=%g", p.n, p.nu, p.shear.mu);
-      const std::uint64_t seed = p.seed;
-      for (int r = 0; r < s.shear.replicas; ++r) {
-        p.seed = app::replica_seed(seed, r);
-        t.push_back({false, p, {}, name});
-      }
+      t.push_back({false, p, {}, name});
     }
   return t;
 }

@@ -57,10 +57,10 @@ std::vector<Job> jobs_costliest_first(const app::CrossGeometrySettings& s, const
   std::vector<Job> jobs;
   std::vector<std::string> keys;
   char name[128];
-  auto add_incline = [&](app::InclinePoint p, const char* what, int replicas) {
-    const std::uint64_t seed = p.seed;
+  auto add_incline = [&](const app::InclinePoint& point, const char* what, int replicas) {
+    const auto tasks = app::replica_tasks(std::vector<app::InclinePoint>{point}, replicas);
     for (int r = 0; r < replicas; ++r) {
-      p.seed = app::replica_seed(seed, r);
+      const app::InclinePoint& p = tasks[static_cast<std::size_t>(r)];
       const std::string key = app::incline_point_key(p);
       if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
       keys.push_back(key);
@@ -80,14 +80,12 @@ std::vector<Job> jobs_costliest_first(const app::CrossGeometrySettings& s, const
   for (const auto& f : by_mu(s.shear.frictions)) {
     auto pts = app::density_sweep(s.shear, f.mu);
     std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.nu > b.nu; });
-    for (app::ShearPoint p : pts) {
-      const std::uint64_t seed = p.seed;
-      for (int r = 0; r < s.shear.replicas; ++r) {
-        p.seed = app::replica_seed(seed, r);
-        std::snprintf(name, sizeof name, "shear nu=%.3f mu=%.2f N=%zu%s", p.nu, p.shear.mu, p.n,
-                      replica_text(r, s.shear.replicas).c_str());
-        jobs.push_back({false, p, {}, name, app::point_key(p)});
-      }
+    const auto tasks = app::replica_tasks(pts, s.shear.replicas);
+    for (std::size_t k = 0; k < tasks.size(); ++k) {
+      const app::ShearPoint& p = tasks[k];
+      std::snprintf(name, sizeof name, "shear nu=%.3f mu=%.2f N=%zu%s", p.nu, p.shear.mu, p.n,
+                    replica_text(static_cast<int>(k) % s.shear.replicas, s.shear.replicas).c_str());
+      jobs.push_back({false, p, {}, name, app::point_key(p)});
     }
   }
   return jobs;

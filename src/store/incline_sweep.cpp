@@ -118,15 +118,8 @@ InclineSweepPoint combine_incline_replicas(std::vector<InclineSweepPoint> runs,
 }
 
 InclineSweepOutcome run_incline_points(const std::vector<InclinePoint>& points, const SweepOptions& s, int replicas) {
-  if (replicas < 1) throw Error("run_incline_points: replicas must be >= 1");
+  const std::vector<InclinePoint> tasks = replica_tasks(points, replicas);
   const std::size_t R = static_cast<std::size_t>(replicas);
-  // Task k * R + r is replica r of point k.
-  std::vector<InclinePoint> tasks;
-  for (const InclinePoint& p : points)
-    for (int r = 0; r < replicas; ++r) {
-      tasks.push_back(p);
-      tasks.back().seed = replica_seed(p.seed, r);
-    }
   const std::string& label = s.label;
   std::vector<InclineSweepPoint> runs(tasks.size());
   std::vector<char> was_cached(tasks.size(), 0);

@@ -5,11 +5,29 @@
 // never recomputes the ones already run, and a cluster runs them as separate
 // array tasks. The sweeps combine them (measure/replica_mean.hpp).
 #include <cstdint>
+#include <string>
+#include <vector>
+
+#include "base/error.hpp"
 
 namespace cdrheo::app {
 
 inline std::uint64_t replica_seed(std::uint64_t seed, int replica) {
   return seed + static_cast<std::uint64_t>(replica);
+}
+
+// Every point's replicas, point after point: entry k * R + r is replica r
+// of point k (a shear or an incline point: anything with a seed).
+template <class Point>
+std::vector<Point> replica_tasks(const std::vector<Point>& points, int replicas) {
+  if (replicas < 1) throw Error("replicas must be >= 1, got " + std::to_string(replicas));
+  std::vector<Point> tasks;
+  for (const Point& p : points)
+    for (int r = 0; r < replicas; ++r) {
+      tasks.push_back(p);
+      tasks.back().seed = replica_seed(p.seed, r);
+    }
+  return tasks;
 }
 
 }  // namespace cdrheo::app

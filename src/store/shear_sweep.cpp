@@ -47,15 +47,8 @@ ShearPointResult combine_shear_replicas(std::vector<ShearPointResult> runs,
 }
 
 SweepOutcome run_sweep(const std::vector<ShearPoint>& points, const SweepOptions& opt, int replicas) {
-  if (replicas < 1) throw Error("run_sweep: replicas must be >= 1");
+  const std::vector<ShearPoint> tasks = replica_tasks(points, replicas);
   const std::size_t R = static_cast<std::size_t>(replicas);
-  // Task k * R + r is replica r of point k.
-  std::vector<ShearPoint> tasks;
-  for (const ShearPoint& p : points)
-    for (int r = 0; r < replicas; ++r) {
-      tasks.push_back(p);
-      tasks.back().seed = replica_seed(p.seed, r);
-    }
   std::vector<ShearPointResult> runs(tasks.size());
   std::vector<char> was_cached(tasks.size(), 0);
   const auto start = std::chrono::steady_clock::now();
