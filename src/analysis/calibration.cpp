@@ -6,6 +6,7 @@
 #include "base/error.hpp"
 #include "core/rng.hpp"
 #include "measure/replica_mean.hpp"
+#include "measure/statistics.hpp"
 
 namespace cdrheo::app {
 
@@ -21,16 +22,13 @@ struct Units {
 
 // SD of the means^2 / mean error^2 over the units idx (indices into u).
 double variance_ratio(const Units& u, const std::vector<std::size_t>& idx) {
-  const double n = static_cast<double>(idx.size());
-  double m = 0, e2 = 0;
+  std::vector<double> means, variances;
   for (std::size_t i : idx) {
-    m += u.mean[i];
-    e2 += u.error[i] * u.error[i];
+    means.push_back(u.mean[i]);
+    variances.push_back(u.error[i] * u.error[i]);
   }
-  m /= n;
-  double var = 0;
-  for (std::size_t i : idx) var += (u.mean[i] - m) * (u.mean[i] - m);
-  return (var / (n - 1.0)) / (e2 / n);
+  const double sd = measure::sd(means);
+  return sd * sd / measure::mean(variances);
 }
 
 std::vector<std::size_t> all_of(const Units& u) {

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "measure/block_average.hpp"
+#include "measure/statistics.hpp"
 
 namespace cdrheo::app {
 
@@ -12,22 +13,12 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kMinSamples = 16;
 
-double mean_of(const std::vector<double>& x) {
-  double s = 0;
-  for (double v : x) s += v;
-  return s / static_cast<double>(x.size());
-}
-
 double batch_means_error(const std::vector<double>& x, std::size_t batches) {
   const std::size_t len = x.size() / batches;  // the last x.size() % batches samples are left out
   std::vector<double> m;
   for (std::size_t b = 0; b < batches; ++b)
-    m.push_back(mean_of(std::vector<double>(x.begin() + b * len, x.begin() + (b + 1) * len)));
-  const double mu = mean_of(m);
-  double var = 0;
-  for (double v : m) var += (v - mu) * (v - mu);
-  var /= static_cast<double>(batches - 1);
-  return std::sqrt(var / static_cast<double>(batches));
+    m.push_back(measure::mean(std::vector<double>(x.begin() + b * len, x.begin() + (b + 1) * len)));
+  return measure::sd(m) / std::sqrt(static_cast<double>(batches));
 }
 
 }  // namespace
@@ -49,7 +40,7 @@ std::string to_string(ErrorMethod m) {
 double integrated_autocorrelation_time(const std::vector<double>& x) {
   const std::size_t n = x.size();
   if (n < kMinSamples) return kNaN;
-  const double mu = mean_of(x);
+  const double mu = measure::mean(x);
   auto c = [&](std::size_t t) {
     double s = 0;
     for (std::size_t i = 0; i + t < n; ++i) s += (x[i] - mu) * (x[i + t] - mu);
@@ -72,11 +63,7 @@ double error_estimate(ErrorMethod m, const std::vector<double>& x) {
     case ErrorMethod::batches8: return batch_means_error(x, 8);
     case ErrorMethod::autocorr: {
       const double tau = integrated_autocorrelation_time(x);
-      const double mu = mean_of(x);
-      double var = 0;
-      for (double v : x) var += (v - mu) * (v - mu);
-      var /= static_cast<double>(x.size() - 1);
-      return std::sqrt(var * 2.0 * tau / static_cast<double>(x.size()));
+      return measure::sd(x) * std::sqrt(2.0 * tau / static_cast<double>(x.size()));
     }
   }
   return kNaN;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "base/error.hpp"
+#include "measure/statistics.hpp"
 
 namespace cdrheo::measure {
 
@@ -16,19 +17,16 @@ ReplicaMean combine_replicas(const std::vector<MeanError>& runs) {
   if (r == 1) return {runs[0], 1, nan, runs[0].error};
 
   const double R = static_cast<double>(r);
-  double sum = 0, within_var = 0;
+  std::vector<double> means, variances;
   std::size_t n = 0, block = 0;
   for (const MeanError& m : runs) {
-    sum += m.mean;
-    within_var += m.error * m.error;
+    means.push_back(m.mean);
+    variances.push_back(m.error * m.error);
     n += m.n;
     block = std::max(block, m.block_size);
   }
-  const double mean = sum / R;
-  within_var /= R;
-  double scatter_var = 0;
-  for (const MeanError& m : runs) scatter_var += (m.mean - mean) * (m.mean - mean);
-  scatter_var /= R - 1.0;
+  const double mean = measure::mean(means), within_var = measure::mean(variances);
+  const double scatter_sd = sd(means), scatter_var = scatter_sd * scatter_sd;
 
   // A NaN within-run error (a replica too short to have one) leaves the scatter alone.
   const double var = std::isnan(within_var) ? scatter_var : std::max(within_var, scatter_var);
