@@ -124,6 +124,11 @@ int main(int argc, char** argv) {
     std::ofstream out(table), points(stem + "_points.txt"), raw(stem + ".samples");
     if (!out || !points || !raw) throw Error("cannot write the tables '" + table + "' and " + stem + "_*.txt");
 
+    // Refused before any run: the grouped ratio needs two groups per point.
+    for (const int r : {s.shear.frictions.empty() ? 0 : s.shear.replicas, s.incline.frictions.empty() ? 0 : s.incline.replicas})
+      if (r > 0 && r < 2 * group)
+        throw Error("--group " + std::to_string(group) + " needs at least " + std::to_string(2 * group) +
+                    " replicas per point, the study gives " + std::to_string(r) + " (--replicas)");
     const std::vector<Task> tasks = tasks_of(s);
     const std::vector<std::size_t> order = costliest_first(tasks);
     std::vector<Reading> readings(tasks.size());
