@@ -145,7 +145,10 @@ TEST(ReportFigureRun, LastRunFailedMarksTheFolderAndSkipsItsGolden) {
   const fs::path dir = root / "fig05_sample", golden = root / "golden";
   fs::create_directories(dir);
   fs::create_directories(golden);
-  std::ofstream(dir / "timing.txt") << "program fig05_sample\npreset golden\nwall_seconds 3\n";
+  const auto ran = [&dir](const char* study) {
+    std::ofstream(dir / "timing.txt") << "program fig05_sample\npreset " << study << "\nwall_seconds 3\n";
+  };
+  ran("golden");
   const std::string g = "# cdrheo golden file: fig05_sample\n# inputs: preset=golden seed=1 N=100\n"
                         "# columns: key value rel_tol abs_tol justification...\nx 1 0 0 exact\n";
   std::ofstream(dir / "golden_candidate.golden") << g;
@@ -154,11 +157,11 @@ TEST(ReportFigureRun, LastRunFailedMarksTheFolderAndSkipsItsGolden) {
   EXPECT_FALSE(run.last_failure.has_value());
   EXPECT_EQ(run.golden.state, report::GoldenStatus::State::pass);
   // A run of another study than the one the golden files pin is not compared.
-  std::ofstream(dir / "timing.txt") << "program fig05_sample\npreset quick\nwall_seconds 3\n";
+  ran("quick");
   run = report::read_figure_run(dir, golden);
   EXPECT_EQ(run.golden.state, report::GoldenStatus::State::not_compared);
   EXPECT_NE(run.golden.note.find("pin the study 'golden'"), std::string::npos) << run.golden.note;
-  std::ofstream(dir / "timing.txt") << "program fig05_sample\npreset golden\nwall_seconds 3\n";
+  ran("golden");
   std::ofstream(dir / report::kLastRunFailedFile) << "fig05_sample: error: STZ fit failed\n";
   run = report::read_figure_run(dir, golden);
   ASSERT_TRUE(run.last_failure.has_value());
