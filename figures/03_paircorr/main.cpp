@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "run/relaxation_window.hpp"
 #include "analysis/point_pair_correlation.hpp"
 #include "base/error.hpp"
 #include "cli/cli.hpp"
@@ -86,9 +87,9 @@ int main(int argc, char** argv) {
     const double mu = s.frictions.front().mu;  // the paper's: mu = 0
     const std::vector<app::ShearPoint> pts = app::density_sweep(s, mu);
 
-    char inputs[256];
-    std::snprintf(inputs, sizeof inputs, "N=%zu strain=%g window=[%g,%g] dstrain=%g tol=%g points=%zu bin=%g d_max=%g",
-                  s.base.n, s.base.strain, s.base.avg_from, s.base.strain, s.base.shear.dstrain, s.base.shear.tol,
+    char inputs[400];
+    std::snprintf(inputs, sizeof inputs, "N=%zu %s dstrain=%g tol=%g points=%zu bin=%g d_max=%g", s.base.n,
+                  app::window_text(s.base).c_str(), s.base.shear.dstrain, s.base.shear.tol,
                   pts.size(), bin, d_max);
     app::FigureOutput out(cli, "fig03_paircorr", inputs, CDRHEO_FIGURE_DIR);
 

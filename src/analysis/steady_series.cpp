@@ -19,7 +19,7 @@ std::map<std::string, std::vector<double>> shear_steady_series(const ShearPointR
   const ShearPoint& pt = r.point;
   const ShearSeries& s = r.series;
   const ShearInvariants v = shear_invariants(s, pt.shear.gamma_dot, pt.nu, pt.material.mean_diameter());
-  auto window = [&](const std::vector<double>& x) { return measure::slice_by(s.strain, x, pt.avg_from, pt.strain); };
+  auto window = [&](const std::vector<double>& x) { return measure::slice_by(s.strain, x, r.window_from, r.window_to); };
   return {{"p_over_gd2", window(v.p_gd2)},   {"sigma_over_gd2", window(v.s_gd2)},
           {"T_over_gd2", window(v.T_gd2)},   {"sigma_over_p", window(v.s_p)},
           {"gd_over_sqrtT", window(v.gd_sqrtT)}, {"T_over_p", window(v.T_p)},

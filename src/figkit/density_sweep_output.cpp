@@ -25,6 +25,8 @@ Columns columns(const SweepOutcome& o) {
   }
   c.names.push_back("capped_fraction");
   c.names.push_back("max_overlap_over_D");
+  c.names.push_back("relaxation_strain");  // mean over the replicas
+  c.names.push_back("run_strain");         // of the longest replica
   c.cols.resize(c.names.size());
   for (std::size_t k = 0; k < o.results.size(); ++k) {
     if (!o.failed[k].empty()) {
@@ -43,6 +45,8 @@ Columns columns(const SweepOutcome& o) {
     }
     c.cols[col++].push_back(r.capped_fraction);
     c.cols[col++].push_back(r.max_overlap_over_D);
+    c.cols[col++].push_back(r.relaxation_strain);
+    c.cols[col++].push_back(r.window_to);
   }
   return c;
 }

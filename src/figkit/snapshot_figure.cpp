@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "run/relaxation_window.hpp"
 #include "study/density_sweeps.hpp"
 
 namespace cdrheo::app {
@@ -21,9 +22,9 @@ int run_snapshot_figure(Cli& cli, const SnapshotFigureSpec& spec,
   const auto t0 = std::chrono::steady_clock::now();
   const ShearPoint pt = sweep_point_at(s, nu);
 
-  char inputs[256];
-  std::snprintf(inputs, sizeof inputs, "N=%zu nu=%g mu=%g strain=%g window=[%g,%g] dstrain=%g tol=%g", pt.n, pt.nu,
-                pt.shear.mu, pt.strain, pt.avg_from, pt.strain, pt.shear.dstrain, pt.shear.tol);
+  char inputs[400];
+  std::snprintf(inputs, sizeof inputs, "N=%zu nu=%g mu=%g %s dstrain=%g tol=%g", pt.n, pt.nu, pt.shear.mu,
+                window_text(pt).c_str(), pt.shear.dstrain, pt.shear.tol);
   FigureOutput out(cli, spec.name, inputs + spec.inputs(), spec.figure_dir);
   const SnapshotPoint sp = load_snapshot_point(pt, s.cache_dir, spec.name, common.quiet);
   draw({common, pt, sp, out});

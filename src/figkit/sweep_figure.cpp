@@ -1,4 +1,5 @@
 #include "figkit/sweep_figure.hpp"
+#include "run/relaxation_window.hpp"
 #include "cli/not_drawn.hpp"
 
 #include <algorithm>
@@ -29,9 +30,9 @@ int run_sweep_figure(Cli& cli, const SweepFigure& fig) {
   s.base.seed = common.seed;
   if (s.frictions.empty()) throw NotDrawn("the study gives this figure no shear densities");
   const auto t0 = std::chrono::steady_clock::now();
-  char inputs[320];
-  std::snprintf(inputs, sizeof inputs, "N=%zu strain=%g window=[%g,%g] dstrain=%g tol=%g points=%s (%s) replicas=%d",
-                s.base.n, s.base.strain, s.base.avg_from, s.base.strain, s.base.shear.dstrain, s.base.shear.tol,
+  char inputs[400];
+  std::snprintf(inputs, sizeof inputs, "N=%zu %s dstrain=%g tol=%g points=%s (%s) replicas=%d", s.base.n,
+                window_text(s.base).c_str(), s.base.shear.dstrain, s.base.shear.tol,
                 point_counts_text(s.frictions).c_str(), friction_list_text(s.frictions).c_str(), s.replicas);
   FigureOutput out(cli, fig.name, inputs, fig.figure_dir);
 

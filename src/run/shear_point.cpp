@@ -9,9 +9,11 @@
 #include "run/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "run/point_keys.hpp"
+#include "run/relaxation_window.hpp"
 #include "run/solver_trust.hpp"
 #include "base/cpu_clock.hpp"
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "scene/packing.hpp"
 
 namespace cdrheo::app {
@@ -19,6 +21,10 @@ namespace cdrheo::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Stretches of a run whose window is set in relaxation strains: each at
+// least 25% longer than the last, so a few reach any max_strain in practice.
+constexpr int kMaxStretches = 12;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -48,13 +54,21 @@ void check(const ShearPoint& pt) {
   if (!(pt.avg_from >= 0 && pt.avg_from < pt.strain))
     throw Error("averaging window start " + std::to_string(pt.avg_from) + " must lie in [0, strain)");
   if (pt.sample_every < 1) throw Error("sample interval must be at least one step");
-  if (pt.strain / pt.shear.dstrain > 1e9) throw Error("more than 1e9 steps requested: increase the strain step");
+  if (!(pt.transient_relaxations >= 0 && pt.window_relaxations >= 0))
+    throw Error("relaxation strain counts of the window must not be negative");
+  if (relaxation_window_on(pt) && !(pt.max_strain >= pt.strain && std::isfinite(pt.max_strain)))
+    throw Error("a window in relaxation strains needs a maximum strain of at least the strain " + std::to_string(pt.strain));
+  const double longest = relaxation_window_on(pt) ? pt.max_strain : pt.strain;
+  if (longest / pt.shear.dstrain > 1e9) throw Error("more than 1e9 steps requested: increase the strain step");
 }
 
 }  // namespace
 
 std::string distrust_reason(const ShearPointResult& r) {
-  return solver_distrust_reason(r.capped_fraction, r.max_overlap_over_D);
+  const std::string solver = solver_distrust_reason(r.capped_fraction, r.max_overlap_over_D);
+  if (!solver.empty() || !r.window_short) return solver;
+  return "window of " + fmt("%.3g", (r.window_to - r.window_from) / r.relaxation_strain) +
+         " relaxation strains, fewer than asked, at the maximum strain";
 }
 
 namespace {
@@ -82,23 +96,28 @@ struct Tally {
   double worst = 0.0, wall_before = 0.0;
 };
 
-// Steps from wherever the scene is (0, or a checkpoint's step) to the end,
-// taking the snapshots, writing checkpoints every checkpoint_seconds and at
-// stop_after_strain (then throws Stopped).
-void step_to_the_end(SimpleShear& sim, ShearSampler& sampler, const ShearPoint& pt, const RunControl& ctl,
-                     const std::string& key, const std::string& label, bool quiet, Tally& tally,
-                     ShearPointResult& r) {
+// One stretch of the run: from wherever the scene is (0, a checkpoint's step
+// or the end of the previous stretch) to strain `to`, taking the snapshots
+// evenly over [snap_from, to], writing checkpoints every checkpoint_seconds
+// and at stop_after_strain (then throws Stopped). Nothing when the scene is
+// already past `to` (a resumed run replaying its earlier stretches).
+void step_to(double to, double snap_from, SimpleShear& sim, ShearSampler& sampler, const ShearPoint& pt,
+             const RunControl& ctl, const std::string& key, const std::string& label, bool quiet, Tally& tally,
+             ShearPointResult& r) {
+  const auto steps = static_cast<std::int64_t>(std::llround(to / pt.shear.dstrain));
+  if (sim.steps() >= steps) return;
   const auto t0 = Clock::now();
   auto last_checkpoint = t0;
   auto checkpoint = [&] {
     save_checkpoint(ctl.checkpoint, {key, sim.save_state(), sampler.state(), tally.capped, tally.worst,
                                      tally.wall_before + seconds_since(t0), r.packing_seconds, r.snapshots});
   };
-  const auto steps = static_cast<std::int64_t>(std::llround(pt.strain / pt.shear.dstrain));
-  Progress progress(label, pt.strain, quiet);
+  Progress progress(label, to, quiet);
+  // Snapshots of an earlier stretch are replaced by this one's.
+  std::erase_if(r.snapshots, [&](const Snapshot& sn) { return sn.strain < snap_from - 0.5 * pt.shear.dstrain; });
   std::vector<std::int64_t> snap_steps;
   for (int k = 1; k <= pt.snapshots; ++k)
-    snap_steps.push_back(std::llround((pt.avg_from + k * (pt.strain - pt.avg_from) / pt.snapshots) / pt.shear.dstrain));
+    snap_steps.push_back(std::llround((snap_from + k * (to - snap_from) / pt.snapshots) / pt.shear.dstrain));
   std::size_t next_snap = r.snapshots.size();
   while (sim.steps() < steps) {
     sim.step();
@@ -122,8 +141,25 @@ void step_to_the_end(SimpleShear& sim, ShearSampler& sampler, const ShearPoint& 
   }
   progress.update(sim.strain());
   progress.finish();
-  r.wall_seconds = tally.wall_before + seconds_since(t0);
-  r.steps = steps;
+  tally.wall_before += seconds_since(t0);
+}
+
+// The fixed window, or the stretches a window in relaxation strains needs
+// (run/relaxation_window.hpp). The decisions read only the series rows up
+// to each stretch's end, so a run resumed from a checkpoint makes them again
+// alike. Returns the window of the last stretch.
+ShearWindow run_stretches(SimpleShear& sim, ShearSampler& sampler, const ShearPoint& pt, const RunControl& ctl,
+                          const std::string& key, const std::string& label, bool quiet, Tally& tally,
+                          ShearPointResult& r) {
+  ShearWindow w{pt.avg_from, pt.strain};
+  step_to(w.to, w.from, sim, sampler, pt, ctl, key, label, quiet, tally, r);
+  for (int pass = 1; pass < kMaxStretches; ++pass) {
+    const ShearWindow next = next_window(pt, sampler.series(), w);
+    if (next == w) break;
+    step_to(next.to, std::max(next.from, w.to), sim, sampler, pt, ctl, key, label, quiet, tally, r);
+    w = next;
+  }
+  return w;
 }
 
 // Diagnostics of the whole run from the tally and the series: capped
@@ -149,13 +185,13 @@ void diagnose(const ShearSampler& sampler, const Tally& tally, ShearPointResult&
 void steady_averages(ShearPointResult& r) {
   const ShearPoint& pt = r.point;
   const ShearSeries& s = r.series;
-  const std::size_t in_window = measure::slice_by(s.strain, s.strain, pt.avg_from, pt.strain).size();
+  const std::size_t in_window = measure::slice_by(s.strain, s.strain, r.window_from, r.window_to).size();
   if (in_window < 2)
-    throw Error("the steady window [" + std::to_string(pt.avg_from) + ", " + std::to_string(pt.strain) + "] holds " +
+    throw Error("the steady window [" + std::to_string(r.window_from) + ", " + std::to_string(r.window_to) + "] holds " +
                 std::to_string(in_window) + " series rows: lengthen --strain, lower --avg-from or --sample-every, or refine --dstrain");
   const ShearInvariants v = shear_invariants(s, pt.shear.gamma_dot, pt.nu, pt.material.mean_diameter());
   auto steady = [&](const std::vector<double>& x) {
-    return measure::block_average(measure::slice_by(s.strain, x, pt.avg_from, pt.strain));
+    return measure::block_average(measure::slice_by(s.strain, x, r.window_from, r.window_to));
   };
   r.steady["p_over_gd2"] = steady(v.p_gd2);
   r.steady["sigma_over_gd2"] = steady(v.s_gd2);
@@ -172,6 +208,7 @@ void steady_averages(ShearPointResult& r) {
                 ": the grains never touched (simple shear needs a dense packing)");
   for (const auto& [name, me] : r.steady)
     if (!std::isfinite(me.mean)) throw Error("steady " + name + " is not finite at nu = " + std::to_string(pt.nu));
+  r.relaxation_strain = energy_relaxation_strain(s, pt.nu, r.window_from, r.window_to);
 }
 
 }  // namespace
@@ -202,13 +239,21 @@ ShearPointResult run_shear_point(const ShearPoint& pt, const std::string& label,
     if (!quiet) std::fprintf(stderr, "[%s] resuming from checkpoint at strain %g\n", label.c_str(), sim.strain());
   }
   const double cpu0 = process_cpu_seconds();
-  step_to_the_end(sim, sampler, pt, ctl, key, label, quiet, tally, r);
+  const ShearWindow w = run_stretches(sim, sampler, pt, ctl, key, label, quiet, tally, r);
   r.cpu_seconds = process_cpu_seconds() - cpu0;  // this session's part only, after a resume
+  r.window_from = w.from;
+  r.window_to = w.to;
+  r.window_short = w.short_of_target;
+  r.steps = sim.steps();
+  r.wall_seconds = tally.wall_before;
   diagnose(sampler, tally, r);
   steady_averages(r);
   if (const std::string why = distrust_reason(r); !why.empty())
-    std::fprintf(stderr, "warning: nu = %.4g, mu = %g: %s (largest overlap %.2g <D>); raise --max-sweeps or lower --dstrain\n",
-                 pt.nu, pt.shear.mu, why.c_str(), r.max_overlap_over_D);
+    std::fprintf(stderr, "warning: nu = %.4g, mu = %g: %s (largest overlap %.2g <D>); %s\n", pt.nu, pt.shear.mu,
+                 why.c_str(), r.max_overlap_over_D,
+                 solver_distrust_reason(r.capped_fraction, r.max_overlap_over_D).empty()
+                     ? "raise the maximum strain"
+                     : "raise --max-sweeps or lower --dstrain");
   if (!ctl.checkpoint.empty()) std::filesystem::remove(ctl.checkpoint);  // the run is complete
   return r;
 }

@@ -23,7 +23,14 @@ struct ShearPoint {
   int sample_every = 10;    // steps per series row
   std::uint64_t seed = 1;
   bool energy = true;       // keep the energy ledger
-  int snapshots = 0;        // configurations kept, evenly spaced in the window, the last at the end
+  int snapshots = 0;        // configurations kept, evenly spaced over the run's last stretch, the last at the end
+  // The window in energy relaxation strains s_E (run/relaxation_window.hpp);
+  // both 0: the fixed window [avg_from, strain]. Otherwise strain and
+  // avg_from are the shortest run and earliest start, and the run goes on
+  // (never past max_strain) until the window starts after
+  // transient_relaxations s_E and holds window_relaxations s_E.
+  double transient_relaxations = 0, window_relaxations = 0;
+  double max_strain = 0;
   ShearParams shear;        // gamma_dot, dstrain, mu, tol, sweeps, skin
   Material material;
 };
@@ -42,6 +49,9 @@ struct ShearPointResult {
   // (p_over_gd2, sigma_over_gd2, T_over_gd2, sigma_over_p, gd_over_sqrtT,
   // T_over_p, N1, alpha, inertial_number, sweeps).
   std::map<std::string, measure::MeanError> steady;
+  double window_from = 0, window_to = 0;  // the steady window of those averages (strain)
+  double relaxation_strain = 0;           // s_E over it (run/relaxation_window.hpp)
+  bool window_short = false;              // max_strain came first: fewer s_E in it than asked
   double L = 0;
   std::int64_t steps = 0;
   double capped_fraction = 0;
@@ -54,9 +64,9 @@ struct ShearPointResult {
   std::vector<Snapshot> snapshots;
 };
 
-// Whether the solver kept up over the run (run/solver_trust.hpp). Returns ""
-// when trusted, else the reason. Untrusted points are drawn apart (or left
-// out) and reported.
+// Whether the solver kept up over the run (run/solver_trust.hpp) and the
+// window held the relaxation strains asked for. Returns "" when trusted, else
+// the reason. Untrusted points are drawn apart (or left out) and reported.
 std::string distrust_reason(const ShearPointResult& r);
 
 // Checkpointing of a run (none by default). With a checkpoint path, a run

@@ -27,6 +27,9 @@ void shear_params_fields(A&& a, P& pt) {
   a.field("relax", pt.shear.relax);
   a.field("strain", pt.strain);
   a.field("avg_from", pt.avg_from);
+  a.field("transient_relaxations", pt.transient_relaxations);
+  a.field("window_relaxations", pt.window_relaxations);
+  a.field("max_strain", pt.max_strain);
   a.field("sample_every", pt.sample_every);
   a.field("seed", pt.seed);
   a.field("mean_radius", pt.material.mean_radius);
@@ -43,6 +46,10 @@ void shear_point_fields(A&& a, R& r) {
   a.field("series/alpha", r.alpha);
   a.each(r.steady, shear_steady_names(),
          [&](const std::string& name, auto& me) { mean_error_fields(a.at("steady"), name, me); });
+  a.field("steady/window_from", r.window_from);
+  a.field("steady/window_to", r.window_to);
+  a.field("steady/relaxation_strain", r.relaxation_strain);
+  a.field("steady/window_short", r.window_short);
   a.field("diagnostics/steps", r.steps);
   a.field("diagnostics/capped_fraction", r.capped_fraction);
   a.field("diagnostics/max_overlap_over_D", r.max_overlap_over_D);

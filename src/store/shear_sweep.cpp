@@ -36,13 +36,22 @@ ShearPointResult combine_shear_replicas(std::vector<ShearPointResult> runs,
   ShearPointResult out = std::move(runs[0]);
   for (auto& [name, me] : out.steady) me = measure::combine_replicas(values, name).value;
   out.wall_seconds = out.cpu_seconds = out.packing_seconds = 0;
+  // The longest run's window, the mean relaxation strain, short if any is.
+  double sE = 0;
   for (const ShearPointResult& r : runs) {
+    sE += r.relaxation_strain / static_cast<double>(runs.size());
+    if (r.window_to > out.window_to) {
+      out.window_from = r.window_from;
+      out.window_to = r.window_to;
+    }
+    out.window_short = out.window_short || r.window_short;
     out.capped_fraction = std::max(out.capped_fraction, r.capped_fraction);
     out.max_overlap_over_D = std::max(out.max_overlap_over_D, r.max_overlap_over_D);
     out.wall_seconds += r.wall_seconds;
     out.cpu_seconds += r.cpu_seconds;
     out.packing_seconds += r.packing_seconds;
   }
+  out.relaxation_strain = sE;
   return out;
 }
 

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "base/format.hpp"
 #include "cli/not_drawn.hpp"
+#include "run/relaxation_window.hpp"
 #include "study/cache_option.hpp"
 #include "study/replicas_option.hpp"
 #include "study/presets.hpp"
@@ -31,6 +33,8 @@ std::vector<ShearPoint> density_sweep(const SweepSettings& s, double mu) {
     p.nu = nu;
     p.shear.mu = mu;
     if (p.avg_from >= p.strain) throw Error("--avg-from must be below --strain");
+    if (relaxation_window_on(p) && p.max_strain < p.strain)
+      throw Error("--strain " + fmt(p.strain) + " is beyond the study's density_sweep.max_strain " + fmt(p.max_strain));
     pts.push_back(p);
   }
   return pts;

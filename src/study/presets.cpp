@@ -44,6 +44,9 @@ void apply_sweep_preset(const Study& s, SweepSettings& sw, const std::string& fi
   sw.base.n = s.density.n;
   sw.base.strain = s.density.strain;
   sw.base.avg_from = s.density.avg_from;
+  sw.base.transient_relaxations = s.density.transient_relaxations;
+  sw.base.window_relaxations = s.density.window_relaxations;
+  sw.base.max_strain = s.density.max_strain;
   sw.base.sample_every = s.density.sample_every;
   sw.base.snapshots = s.density.snapshots;
   sw.frictions = points_of(s, figure, &StudyFriction::densities);

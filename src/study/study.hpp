@@ -44,6 +44,7 @@ struct Study {
   struct DensitySweep {  // figures 1, 3, 6, 7, 12, 13 and the shear side of 9, 10, 14
     std::size_t n = 0;
     double strain = 0, avg_from = 0;
+    double transient_relaxations = 0, window_relaxations = 0, max_strain = 0;  // run/relaxation_window.hpp
     int sample_every = 0, snapshots = 0;
     int replicas = 1;  // runs of every point (store/replicas.hpp)
   } density;

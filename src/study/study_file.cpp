@@ -297,6 +297,11 @@ void check_whole(const Study& s, const std::set<std::string>& set) {
     throw Error(s.file + ": single_shear.avg_from must be below single_shear.strain");
   if (!(s.density.avg_from < s.density.strain))
     throw Error(s.file + ": density_sweep.avg_from must be below density_sweep.strain");
+  const bool relaxations = s.density.transient_relaxations > 0 || s.density.window_relaxations > 0;
+  if (relaxations && !(s.density.max_strain >= s.density.strain))
+    throw Error(s.file + ": density_sweep.max_strain (" + fmt("%g", s.density.max_strain) +
+                ") must be at least density_sweep.strain (" + fmt("%g", s.density.strain) +
+                ") when the window is set in relaxation strains");
   for (const auto& f : s.figure_frictions)
     for (double mu : f.mus)
       if (std::none_of(s.frictions.begin(), s.frictions.end(), [mu](const StudyFriction& e) { return e.mu == mu; }))

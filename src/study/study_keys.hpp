@@ -46,6 +46,12 @@ void study_keys(Bind& b, Study& s) {
   b.count("density_sweep", "N", s.density.n, 2, "grains per point of the density sweeps");
   b.real("density_sweep", "strain", s.density.strain, positive, "total strain per point");
   b.real("density_sweep", "avg_from", s.density.avg_from, nonneg, "start of the steady window (strain)");
+  b.real("density_sweep", "transient_relaxations", s.density.transient_relaxations, nonneg,
+         "the window starts no earlier than this many energy relaxation strains (0: at avg_from)");
+  b.real("density_sweep", "window_relaxations", s.density.window_relaxations, nonneg,
+         "and holds at least this many, the run going on as needed (0: [avg_from, strain])");
+  b.real("density_sweep", "max_strain", s.density.max_strain, nonneg,
+         "no run goes past this strain (needed by the two keys above)");
   b.count("density_sweep", "sample_every", s.density.sample_every, 1, "steps per series row");
   b.count("density_sweep", "snapshots", s.density.snapshots, 0, "configurations kept per point");
   b.count("density_sweep", "replicas", s.density.replicas, 1, "independent runs of every point, seeds seed, seed + 1, ...");
