@@ -46,7 +46,7 @@ Linear with_kappa(const Columns& m) {
 
 }  // namespace
 
-StzHeldChi2::StzHeldChi2(const StzData& d, const std::vector<double>& sigma) : d_(&d) {
+StzHeldChi2::StzHeldChi2(const StzData& d, const std::vector<double>& sigma) : s_(d.s), y_(d.y) {
   if (sigma.size() != d.s.size() || d.y.size() != d.s.size() || d.s.empty())
     throw Error("STZ profile: one error per point needed");
   double s_max = 0;
@@ -69,7 +69,7 @@ StzHeldChi2::StzHeldChi2(const StzData& d, const std::vector<double>& sigma) : d
 StzHeldChi2::Columns StzHeldChi2::columns(double kappa) const {
   Columns m;
   for (std::size_t k = 0; k < w_.size(); ++k) {
-    const double s = d_->s[k], y = d_->y[k], a = std::sinh(kappa * s), b = std::cosh(kappa * s) / s, w = w_[k];
+    const double s = s_[k], y = y_[k], a = std::sinh(kappa * s), b = std::cosh(kappa * s) / s, w = w_[k];
     m.a.push_back(a), m.b.push_back(b);
     m.aa += w * a * a, m.ab += w * a * b, m.bb += w * b * b;
     m.ay += w * a * y, m.by += w * b * y;
@@ -80,7 +80,7 @@ StzHeldChi2::Columns StzHeldChi2::columns(double kappa) const {
 double StzHeldChi2::chi2(const Columns& m, const Linear& f) const {
   double sum = 0;
   for (std::size_t k = 0; k < w_.size(); ++k) {
-    const double r = d_->y[k] - f.A * m.a[k] + f.B * m.b[k];
+    const double r = y_[k] - f.A * m.a[k] + f.B * m.b[k];
     sum += w_[k] * r * r;
   }
   return sum;

@@ -28,7 +28,7 @@ enum class StzProfiled { A, kappa, inv_zeta, s_star };
 
 class StzHeldChi2 {
  public:
-  // d must outlive it. cdrheo::Error for data or errors fit_stz would refuse.
+  // cdrheo::Error for data or errors fit_stz would refuse.
   StzHeldChi2(const StzData& d, const std::vector<double>& sigma);
   // The minimum of S with `which` held at value (> 0; c and s* >= 0).
   StzProfilePoint at(StzProfiled which, double value) const;
@@ -55,8 +55,7 @@ class StzHeldChi2 {
   StzProfilePoint point(const Columns& m, const Linear& f, double kappa) const;
   StzProfilePoint minimise_over_kappa(const std::function<Linear(const Columns&, double)>& inner, std::size_t first,
                                       std::size_t last) const;
-  const StzData* d_;
-  std::vector<double> w_;
+  std::vector<double> s_, y_, w_;
   double s_max_ = 0, max_kappa_ = 0;
   std::vector<double> grid_;  // ln kappa
   std::vector<Columns> grid_columns_;
