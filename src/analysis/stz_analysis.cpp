@@ -1,8 +1,11 @@
 #include "analysis/stz_analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "analysis/alpha_fit.hpp"
 #include "store/shear_sweep.hpp"
@@ -110,14 +113,57 @@ StzShearAnalysis analyse_stz_sweep(const SweepOutcome& sweep, double mu, double 
   return a;
 }
 
+namespace {
+
+void write_closure_and_points_h5(io::H5Writer& h5, const std::string& group, const StzShearAnalysis& a);
+
+// The fit's own parameters (theory/stz_parametrisation.hpp) with their errors and correlations.
+void write_pivot_h5(io::H5Writer& h5, const std::string& g, const theory::StzFit& f) {
+  h5.attr(g, "pivot_rule",
+          "pivots s1 < s2: the two-point Gauss nodes of the points' sigma/p with weights 1/gd_over_sqrtT_err^2; "
+          "u_i = ln f(s_i); inside the region (u1, u2, kappa) are fitted, on the boundary (u1, u2) (kappa follows)");
+  h5.attr(g, "pivot_s1", f.pivots.s1);
+  h5.attr(g, "pivot_s2", f.pivots.s2);
+  h5.attr(g, "pivot_free_parameters", f.pivot_free_parameters);
+  const char* names[3] = {"u1", "u2", "kappa"};
+  for (int i = 0; i < 2; ++i) {
+    h5.attr(g, names[i], f.pivot_params[i]);
+    h5.attr(g, std::string(names[i]) + "_err", f.pivot_err[i]);
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j)
+      h5.attr(g, std::string("corr_") + names[i] + "_" + names[j], f.pivot_corr[i][j]);
+  std::vector<double> cov;
+  for (const auto& row : f.pivot_cov) cov.insert(cov.end(), row.begin(), row.end());
+  h5.dataset2d(g + "/pivot_covariance", cov, 3, 3);
+}
+
+// <name>_lo68, _hi68, _ends68 ("lo,hi" end kinds) and the same for 95.
+void write_intervals_h5(io::H5Writer& h5, const std::string& g, const theory::StzFit& f) {
+  h5.attr(g, "profile_method",
+          "profile likelihood: chi2 with the free fit's effective errors held, minimised over the other parameters "
+          "with 1/zeta >= 0; interval where it stays within 1 (68) or 3.841 (95) of its minimum profile_chi2_min");
+  h5.attr(g, "profile_chi2_min", f.profile_chi2_min);
+  for (const auto& [level, iv] : {std::pair{"68", &f.interval68}, std::pair{"95", &f.interval95}})
+    for (const StzNamedInterval& n : named_intervals(*iv)) {
+      h5.attr(g, n.name + "_lo" + level, n.interval.lo);
+      h5.attr(g, n.name + "_hi" + level, n.interval.hi);
+      h5.attr(g, n.name + "_ends" + level,
+              std::string(interval_end_name(n.interval.lo_end)) + "," + interval_end_name(n.interval.hi_end));
+    }
+}
+
+}  // namespace
+
 void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnalysis& a) {
   const std::string g = group + "/fit";
   const theory::StzFit& f = a.fit;
   h5.attr(g, "model", "gd/sqrt(T) = A [sinh(kappa s) - cosh(kappa s)/(zeta s)], s = sigma/p; simple-shear points only");
   h5.attr(g, "method",
-          "GSL multifit_nlinear (LM trust region) in (A, kappa, 1/zeta), weights 1/(y_err^2 + (f'(s) s_err)^2) iterated "
-          "to convergence; if the best 1/zeta <= 0, the fit constrained to 1/zeta >= 0 is the 2-parameter one at "
-          "1/zeta = 0 (A sinh(kappa s)); 95% upper limit on 1/zeta where the profile chi2 rises by 2.71");
+          "GSL multifit_nlinear (LM trust region) in (u1, u2, kappa), u_i = ln f(s_i) at the pivots (1/zeta and A "
+          "follow), weights 1/(y_err^2 + (f'(s) s_err)^2) iterated to convergence; if the best 1/zeta <= 0, the fit "
+          "constrained to 1/zeta >= 0 is the 2-parameter one at 1/zeta = 0 (A sinh(kappa s)); 95% upper limit on "
+          "1/zeta where the profile chi2 rises by 2.71");
   h5.attr(g, "mu", a.mu);
   h5.attr(g, "at_boundary", f.at_boundary() ? 1 : 0);
   const char* names[3] = {"A", "kappa", "zeta"};
@@ -151,10 +197,15 @@ void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnal
   h5.attr(g, "reference_rate", kReferenceRate);
   h5.attr(g, "sigma_over_p_at_reference_rate", a.s_at_reference);
   h5.attr(g, "sigma_over_p_at_reference_rate_err", a.s_at_reference_err);
+  write_pivot_h5(h5, g, f);
+  write_intervals_h5(h5, g, f);
+  write_alpha_fit(h5, group + "/alpha_fit", a.alpha_fit, a.alpha_max_nu);
+  write_closure_and_points_h5(h5, group, a);
+}
 
-  const std::string ga = group + "/alpha_fit";
-  write_alpha_fit(h5, ga, a.alpha_fit, a.alpha_max_nu);
+namespace {
 
+void write_closure_and_points_h5(io::H5Writer& h5, const std::string& group, const StzShearAnalysis& a) {
   const std::string gc = group + "/closure";
   h5.attr(gc, "relation", "T/p = <R> (sigma/p) (gd/sqrt T) / alpha (steady energy balance)");
   const std::pair<const char*, const StzShearAnalysis::Comparison*> comps[] = {
@@ -189,9 +240,73 @@ void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnal
   for (const auto& [name, v] : cols) h5.dataset(gp + "/" + name, *v);
 }
 
+}  // namespace
+
 double parameter_correlation(const theory::StzFit& f, int i, int j) {
   return f.err[i] > 0 && f.err[j] > 0 ? f.cov[i][j] / (f.err[i] * f.err[j]) : std::nan("");
 }
+
+double pivot_max_correlation(const theory::StzFit& f) {
+  double m = 0;
+  for (int i = 0; i < f.pivot_free_parameters; ++i)
+    for (int j = i + 1; j < f.pivot_free_parameters; ++j) m = std::max(m, std::abs(f.pivot_corr[i][j]));
+  return m;
+}
+
+std::vector<StzNamedInterval> named_intervals(const theory::StzProfileIntervals& iv) {
+  theory::StzInterval theta = iv.theta_star;
+  theta.lo *= kDegree, theta.hi *= kDegree;
+  return {{"A", iv.A}, {"kappa", iv.kappa}, {"zeta", iv.zeta}, {"inv_zeta", iv.inv_zeta}, {"repose_angle_deg", theta}};
+}
+
+const char* interval_end_name(theory::StzIntervalEnd end) {
+  switch (end) {
+    case theory::StzIntervalEnd::crossing:
+      return "crossing";
+    case theory::StzIntervalEnd::boundary:
+      return "boundary";
+    case theory::StzIntervalEnd::open:
+      break;
+  }
+  return "open";
+}
+
+namespace {
+
+// "[lo, hi]", an end that is not a crossing marked "(boundary)" or "(open)".
+std::string interval_text(const theory::StzInterval& i) {
+  const auto end = [](double v, theory::StzIntervalEnd e) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return e == theory::StzIntervalEnd::crossing ? std::string(b) : std::string(b) + " (" + interval_end_name(e) + ")";
+  };
+  return "[" + end(i.lo, i.lo_end) + ", " + end(i.hi, i.hi_end) + "]";
+}
+
+// The pivot parameters with their largest correlation (against that of
+// (A, kappa, 1/zeta)) and the 68% / 95% profile intervals.
+std::string summarize_uncertainties(double mu, const theory::StzFit& f) {
+  const theory::Mat3 old = theory::correlation_matrix(f.cov_inv_zeta);
+  double old_max = 0;
+  for (int i = 0; i < f.pivot_free_parameters; ++i)
+    for (int j = i + 1; j < f.pivot_free_parameters; ++j) old_max = std::max(old_max, std::abs(old[i][j]));
+  char head[400];
+  std::snprintf(head, sizeof head,
+                "mu=%g: pivots sigma/p = %.4g, %.4g: u1=%.4g(%.2g) u2=%.4g(%.2g) kappa=%.4g(%.2g)%s, largest |corr| "
+                "%.2g (A, kappa, 1/zeta: %.4g); profile 68%% / 95%%:",
+                mu, f.pivots.s1, f.pivots.s2, f.pivot_params[0], f.pivot_err[0], f.pivot_params[1], f.pivot_err[1],
+                f.pivot_params[2], f.pivot_err[2], f.pivot_free_parameters == 2 ? " (follows from u1, u2)" : "",
+                pivot_max_correlation(f), old_max);
+  std::string s = head;
+  const auto i68 = named_intervals(f.interval68), i95 = named_intervals(f.interval95);
+  const char* label[] = {"A", "kappa", "zeta", "1/zeta", "theta*/deg"};  // named_intervals' order
+  for (std::size_t k = 0; k < i68.size(); ++k)
+    s += std::string(k ? ", " : " ") + label[k] + " " + interval_text(i68[k].interval) + " / " +
+         interval_text(i95[k].interval);
+  return s;
+}
+
+}  // namespace
 
 std::string summarize_stz(const StzShearAnalysis& a) {
   const theory::StzFit& f = a.fit;
@@ -216,7 +331,7 @@ std::string summarize_stz(const StzShearAnalysis& a) {
                 a.theory_vs_means.rms_pull, a.theory_vs_rows.mean_ratio, a.theory_vs_rows.rms_pull);
   std::snprintf(buf, sizeof buf, "mu=%g: A=%.4g(%.2g) kappa=%.4g(%.2g) %s chi2/dof=%.3g/%d (p=%.2g) %s; %s", a.mu, f.p.A,
                 f.err[0], f.p.kappa, f.err[1], zeta, f.chi2, f.dof, f.p_value, limit, closure);
-  return buf;
+  return std::string(buf) + "\n" + summarize_uncertainties(a.mu, f);
 }
 
 StzInclinePrediction predict_incline(const StzShearAnalysis& shear, const InclineSweepOutcome& incline) {

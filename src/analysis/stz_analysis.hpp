@@ -76,14 +76,32 @@ StzShearAnalysis analyse_stz_sweep(const SweepOutcome& sweep, double mu, double 
 
 // HDF5 under `group`: /fit attributes (parameters, errors, covariance, chi2,
 // dof, s*, theta*, the boundary flag and the 95% limits; zeta = inf on the
-// boundary), /alpha_fit attributes, per-point datasets.
+// boundary; the pivot parameters; the profile-likelihood intervals),
+// /alpha_fit attributes, per-point datasets.
 void write_stz_h5(io::H5Writer& h5, const std::string& group, const StzShearAnalysis& a);
 
 // Correlation of fit parameters i, j of (A, kappa, zeta); NaN where one is
 // fixed (zeta on the boundary, error 0).
 double parameter_correlation(const theory::StzFit& f, int i, int j);
 
-// One-line summary for stderr.
+// Largest |correlation| among the free pivot parameters (u1, u2, kappa):
+// all three inside the region, u1 and u2 on the boundary.
+double pivot_max_correlation(const theory::StzFit& f);
+
+// The profile-likelihood intervals of one confidence level under their
+// output names: A, kappa, zeta, inv_zeta, repose_angle_deg (theta*, degrees).
+struct StzNamedInterval {
+  std::string name;
+  theory::StzInterval interval;
+};
+std::vector<StzNamedInterval> named_intervals(const theory::StzProfileIntervals& iv);
+
+// How an interval ends: "crossing", "boundary" (1/zeta = 0) or "open" (no
+// crossing in the search range).
+const char* interval_end_name(theory::StzIntervalEnd end);
+
+// Summary for stderr: the fit's line, then the pivot parameters and the
+// profile intervals on a second line.
 std::string summarize_stz(const StzShearAnalysis& a);
 
 }  // namespace cdrheo::app

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "io/table.hpp"
 
@@ -12,55 +15,46 @@ namespace {
 
 constexpr double kDegree = 180.0 / std::numbers::pi;
 
+// fit_<tag>.dat's one row, as (column, value). Columns are appended, never
+// reordered: figures/14_money/plot.gp reads them by number.
+std::vector<std::pair<std::string, double>> fit_row(const StzShearAnalysis& a) {
+  const theory::StzFit& f = a.fit;
+  const auto corr = [&f](int i, int j) { return parameter_correlation(f, i, j); };
+  std::vector<std::pair<std::string, double>> row = {
+      {"mu", a.mu}, {"A", f.p.A}, {"A_err", f.err[0]}, {"kappa", f.p.kappa}, {"kappa_err", f.err[1]},
+      {"zeta", f.p.zeta}, {"zeta_err", f.err[2]}, {"chi2", f.chi2}, {"dof", static_cast<double>(f.dof)},
+      {"s_star", f.s_star}, {"s_star_err", f.s_star_err}, {"theta_deg", f.theta_star * kDegree},
+      {"theta_deg_err", f.theta_star_err * kDegree}, {"corr_A_kappa", corr(0, 1)}, {"corr_A_zeta", corr(0, 2)},
+      {"corr_kappa_zeta", corr(1, 2)}, {"balance_means_ratio", a.balance_vs_means.mean_ratio},
+      {"balance_means_rms_pull", a.balance_vs_means.rms_pull}, {"theory_means_ratio", a.theory_vs_means.mean_ratio},
+      {"theory_means_rms_pull", a.theory_vs_means.rms_pull}, {"inv_zeta", f.inv_zeta}, {"inv_zeta_err", f.inv_zeta_err},
+      {"reference_rate", kReferenceRate}, {"s_at_reference", a.s_at_reference},
+      {"s_at_reference_err", a.s_at_reference_err}, {"theory_rows_ratio", a.theory_vs_rows.mean_ratio},
+      {"theory_rows_rms_pull", a.theory_vs_rows.rms_pull}, {"at_boundary", f.at_boundary() ? 1.0 : 0.0},
+      {"inv_zeta_free", f.inv_zeta_free}, {"inv_zeta_free_err", f.inv_zeta_free_err},
+      {"inv_zeta_upper95", f.inv_zeta_upper95}, {"zeta_lower95", f.zeta_lower95}, {"s_star_upper95", f.s_star_upper95},
+      {"theta_deg_upper95", f.theta_star_upper95 * kDegree}, {"p_value", f.p_value},
+      {"pivot_s1", f.pivots.s1}, {"pivot_s2", f.pivots.s2}, {"u1", f.pivot_params[0]}, {"u1_err", f.pivot_err[0]},
+      {"u2", f.pivot_params[1]}, {"u2_err", f.pivot_err[1]}, {"corr_u1_u2", f.pivot_corr[0][1]},
+      {"corr_u1_kappa", f.pivot_corr[0][2]}, {"corr_u2_kappa", f.pivot_corr[1][2]}};
+  // Profile intervals (the end kinds are in the HDF5 file: a 0 or inf end is the boundary or open).
+  for (const auto& [level, iv] : {std::pair{"68", &f.interval68}, std::pair{"95", &f.interval95}})
+    for (const StzNamedInterval& n : named_intervals(*iv)) {
+      const std::string name = n.name == "repose_angle_deg" ? "theta_deg" : n.name;
+      row.emplace_back(name + "_lo" + level, n.interval.lo);
+      row.emplace_back(name + "_hi" + level, n.interval.hi);
+    }
+  return row;
+}
 
 }  // namespace
 
 void write_stz_tables(const FigureOutput& out, const std::string& tag, const StzShearAnalysis& a) {
   const theory::StzFit& f = a.fit;
-  const auto corr = [&f](int i, int j) { return parameter_correlation(f, i, j); };
-  io::write_table(out.file("fit_" + tag + ".dat"),
-                  {"mu", "A", "A_err", "kappa", "kappa_err", "zeta", "zeta_err", "chi2", "dof", "s_star", "s_star_err",
-                   "theta_deg", "theta_deg_err", "corr_A_kappa", "corr_A_zeta", "corr_kappa_zeta", "balance_means_ratio",
-                   "balance_means_rms_pull", "theory_means_ratio", "theory_means_rms_pull", "inv_zeta", "inv_zeta_err", "reference_rate",
-                   "s_at_reference", "s_at_reference_err", "theory_rows_ratio", "theory_rows_rms_pull", "at_boundary",
-                   "inv_zeta_free", "inv_zeta_free_err", "inv_zeta_upper95", "zeta_lower95", "s_star_upper95",
-                   "theta_deg_upper95", "p_value"},
-                  {{a.mu},
-                   {f.p.A},
-                   {f.err[0]},
-                   {f.p.kappa},
-                   {f.err[1]},
-                   {f.p.zeta},
-                   {f.err[2]},
-                   {f.chi2},
-                   {static_cast<double>(f.dof)},
-                   {f.s_star},
-                   {f.s_star_err},
-                   {f.theta_star * kDegree},
-                   {f.theta_star_err * kDegree},
-                   {corr(0, 1)},
-                   {corr(0, 2)},
-                   {corr(1, 2)},
-                   {a.balance_vs_means.mean_ratio},
-                   {a.balance_vs_means.rms_pull},
-                   {a.theory_vs_means.mean_ratio},
-                   {a.theory_vs_means.rms_pull},
-                   {f.inv_zeta},
-                   {f.inv_zeta_err},
-                   {kReferenceRate},
-                   {a.s_at_reference},
-                   {a.s_at_reference_err},
-                   {a.theory_vs_rows.mean_ratio},
-                   {a.theory_vs_rows.rms_pull},
-                   {f.at_boundary() ? 1.0 : 0.0},
-                   {f.inv_zeta_free},
-                   {f.inv_zeta_free_err},
-                   {f.inv_zeta_upper95},
-                   {f.zeta_lower95},
-                   {f.s_star_upper95},
-                   {f.theta_star_upper95 * kDegree},
-                   {f.p_value}},
-                  out.header_lines());
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> values;
+  for (const auto& [name, v] : fit_row(a)) names.push_back(name), values.push_back({v});
+  io::write_table(out.file("fit_" + tag + ".dat"), names, values, out.header_lines());
   io::write_table(out.file("stz_shear_" + tag + ".dat"),
                   {"nu", "sigma_over_p", "sigma_over_p_err", "gd_over_sqrtT", "gd_over_sqrtT_err", "sigma_eff",
                    "residual", "sigma_over_p_on_curve", "T_over_p", "T_over_p_err", "T_over_p_balance",
