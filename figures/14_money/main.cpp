@@ -4,7 +4,8 @@
 // the study (the paper's: mu = 0 and 0.4)
 // (src/theory/stz.hpp), constrained to 1/zeta >= 0: points without a yield
 // stress give the boundary fit A sinh(kappa s) (zeta = inf, theta* = 0) with
-// 95% limits on 1/zeta and theta*; the incline points (bulk of steady flows) drawn as
+// 95% limits on 1/zeta and theta*; profile-likelihood intervals of A, kappa,
+// zeta, theta* in the HDF5, tables and log; the incline points (bulk of steady flows) drawn as
 // predictions, with their distance from the curve in error bars and the
 // predicted repose angle against the incline's steady range. Also the
 // energy-balance closure: T/p predicted with alpha(nu) of figure 13 (second plot).

@@ -13,10 +13,11 @@
 // uncorrelated in a weighted fit, and a change of the curve that keeps both
 // values is, to leading order, proportional to (s - s_1)(s - s_2), which is
 // orthogonal to level and slope: kappa (the curvature, c following) is then
-// nearly uncorrelated with u1 and u2 (|correlation| <= 0.35 on synthetic and
-// simulated data, tests/unit/test_stz.cpp). The weights are the data's
-// (not the effective variances), so the pivots stay fixed while the fit
-// iterates. With r = exp(u2 - u1), c and A follow in closed form:
+// nearly uncorrelated with u1 and u2 (largest |correlation| 0.13-0.31 on the
+// quick study's points, the paper preset's mu = 0.4 ones and synthetic data,
+// against 0.98-0.9999 in (A, kappa, c); Stz.PivotParametersAreWeaklyCorrelated).
+// The weights are the data's (not the effective variances), so the pivots
+// stay fixed while the fit iterates. With r = exp(u2 - u1), c and A follow in closed form:
 //   c = [sinh(kappa s2) - r sinh(kappa s1)] / [cosh(kappa s2)/s2 - r cosh(kappa s1)/s1],
 //   A = exp(u1) / g(s1),  g(s) = sinh(kappa s) - c cosh(kappa s)/s.
 // Domain: kappa > 0 and g(s1) > 0 (the yield s* below the first pivot, well
