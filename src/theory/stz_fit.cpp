@@ -61,8 +61,8 @@ StzRaw start_of(const StzData& d, const StzParametrisation& par, Vec3& q) {
     p = {p0.A, p0.kappa, 0.0};
   }
   if (!par.from_raw(p, q))
-    throw StzFitFailed("STZ fit: no starting point with positive A and the yield below the pivots (data do not rise "
-                       "with sigma/p?)");
+    throw StzFitFailed("STZ fit: no starting point with A > 0 and the yield below the pivots (points that do not rise "
+                       "with sigma/p, or 1/zeta held too large)");
   return p;
 }
 
