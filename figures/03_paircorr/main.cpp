@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "run/relaxation_window.hpp"
 #include "analysis/point_pair_correlation.hpp"
 #include "base/error.hpp"
 #include "cli/cli.hpp"
@@ -20,6 +19,7 @@
 #include "figkit/density_sweep_output.hpp"
 #include "figkit/figure_output.hpp"
 #include "figkit/pair_correlation_output.hpp"
+#include "run/relaxation_window.hpp"
 #include "store/shear_record.hpp"
 #include "study/density_sweeps.hpp"
 

@@ -1,5 +1,4 @@
 #include "figkit/sweep_figure.hpp"
-#include "run/relaxation_window.hpp"
 #include "cli/not_drawn.hpp"
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 #include "figkit/density_sweep_output.hpp"
 #include "base/error.hpp"
 #include "io/provenance.hpp"
+#include "run/relaxation_window.hpp"
 
 namespace cdrheo::app {
 

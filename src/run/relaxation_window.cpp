@@ -46,7 +46,7 @@ ShearWindow next_window(const ShearPoint& pt, const ShearSeries& s, const ShearW
   if (next.to >= last) {
     next.to = last;
     next.short_of_target = wanted > pt.max_strain;
-    next.from = std::min(next.from, 0.5 * (pt.avg_from + next.to));
+    next.from = std::max(now.from, std::min(next.from, 0.5 * (pt.avg_from + next.to)));
   }
   return next;
 }

@@ -2,9 +2,9 @@
 
 #include <cstdio>
 
-#include "run/relaxation_window.hpp"
 #include "base/format.hpp"
 #include "cli/number_list.hpp"
+#include "run/relaxation_window.hpp"
 
 namespace cdrheo::app {
 
@@ -51,7 +51,8 @@ std::string describe_inputs(const CrossGeometrySettings& s) {
   std::snprintf(buf, sizeof buf,
                 "shear: N=%zu %s dstrain=%g tol=%g points=%s replicas=%d; incline: H=%g Lx=%g "
                 "dt=%g t_avg=%g t_max=%g bulk_margin=%g replicas=%d thetas",
-                s.shear.base.n, window_text(s.shear.base).c_str(), s.shear.base.shear.dstrain, s.shear.base.shear.tol, point_counts_text(s.shear.frictions).c_str(),
+                s.shear.base.n, window_text(s.shear.base).c_str(), s.shear.base.shear.dstrain, s.shear.base.shear.tol,
+                point_counts_text(s.shear.frictions).c_str(),
                 s.shear.replicas, b.pile.H_D, b.pile.Lx_D, b.incline.dt, b.t_avg, b.t_max, b.bulk_margin_D,
                 s.incline.replicas);
   return buf + angles(s.incline.frictions);

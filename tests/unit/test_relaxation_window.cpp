@@ -73,6 +73,11 @@ TEST(RelaxationWindow, TheRuleByHand) {
   EXPECT_NEAR(d.from, 0.5 * (0.1 + 2.0), 1e-12);
   EXPECT_TRUE(d.short_of_target);
   EXPECT_EQ(app::next_window(rule(0.5, 1.0, 2.0), s, d), d);  // a short window is final
+  // Cut at max_strain, the start still never moves back (0.7, not 0.55).
+  const app::ShearWindow e = app::next_window(rule(0.5, 1.0, 1.0), s, app::ShearWindow{0.7, 0.8});
+  EXPECT_NEAR(e.to, 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(e.from, 0.7);
+  EXPECT_TRUE(e.short_of_target);
 }
 
 TEST(RelaxationWindow, ARunLengthensItselfAndResumesBitIdentically) {
