@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "measure/batch_means.hpp"
 #include "measure/block_average.hpp"
 #include "measure/statistics.hpp"
 
@@ -12,14 +13,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kMinSamples = 16;
-
-double batch_means_error(const std::vector<double>& x, std::size_t batches) {
-  const std::size_t len = x.size() / batches;  // the last x.size() % batches samples are left out
-  std::vector<double> m;
-  for (std::size_t b = 0; b < batches; ++b)
-    m.push_back(measure::mean(std::vector<double>(x.begin() + b * len, x.begin() + (b + 1) * len)));
-  return measure::sd(m) / std::sqrt(static_cast<double>(batches));
-}
 
 }  // namespace
 
@@ -60,7 +53,7 @@ double error_estimate(ErrorMethod m, const std::vector<double>& x) {
   if (x.size() < kMinSamples) return kNaN;
   switch (m) {
     case ErrorMethod::blocking: return measure::block_average(x).error;
-    case ErrorMethod::batches8: return batch_means_error(x, 8);
+    case ErrorMethod::batches8: return measure::batch_means(x, 8).error;
     case ErrorMethod::autocorr: {
       const double tau = integrated_autocorrelation_time(x);
       return measure::sd(x) * std::sqrt(2.0 * tau / static_cast<double>(x.size()));

@@ -4,10 +4,11 @@
 // values block by block), compared against replicas by the calibration
 // (analysis/calibration.hpp, `make calibration`):
 //   blocking   Flyvbjerg-Petersen blocking, first plateau within its own
-//              uncertainty (measure::block_average, what the runs store);
-//   batches8   batch means: the window cut into 8 equal batches, the error
-//              of their mean from their scatter (7 degrees of freedom;
-//              unbiased once a batch is much longer than the correlation time);
+//              uncertainty (measure::block_average, what incline runs store);
+//   batches8   batch means: the window cut into 8 batches, the error of
+//              their mean from their scatter (measure::batch_means, what
+//              shear runs store; 7 degrees of freedom, unbiased once a
+//              batch is much longer than the correlation time);
 //   autocorr   the integrated autocorrelation time tau with Sokal's
 //              automatic window (the smallest W >= 5 tau(W)),
 //              error^2 = variance * 2 tau / n.

@@ -10,7 +10,7 @@ struct MeanError {
   double mean;             // mean of all n samples
   double error;            // standard error of the mean, correlations included
   std::size_t n;           // number of samples
-  std::size_t block_size;  // samples per block at the chosen blocking level
+  std::size_t block_size;  // samples per block (the chosen blocking level, or a batch)
 };
 
 // Blocking analysis: repeatedly pair-average the series and take the standard

@@ -14,6 +14,7 @@
 #include "base/cpu_clock.hpp"
 #include "base/error.hpp"
 #include "base/format.hpp"
+#include "measure/batch_means.hpp"
 #include "scene/packing.hpp"
 
 namespace cdrheo::app {
@@ -181,7 +182,7 @@ void diagnose(const ShearSampler& sampler, const Tally& tally, ShearPointResult&
   }
 }
 
-// Steady means with block-averaging errors over the window [avg_from, strain].
+// Steady means over the window, with batch-means errors (measure/batch_means.hpp).
 void steady_averages(ShearPointResult& r) {
   const ShearPoint& pt = r.point;
   const ShearSeries& s = r.series;
@@ -191,7 +192,7 @@ void steady_averages(ShearPointResult& r) {
                 std::to_string(in_window) + " series rows: lengthen --strain, lower --avg-from or --sample-every, or refine --dstrain");
   const ShearInvariants v = shear_invariants(s, pt.shear.gamma_dot, pt.nu, pt.material.mean_diameter());
   auto steady = [&](const std::vector<double>& x) {
-    return measure::block_average(measure::slice_by(s.strain, x, r.window_from, r.window_to));
+    return measure::batch_means(measure::slice_by(s.strain, x, r.window_from, r.window_to));
   };
   r.steady["p_over_gd2"] = steady(v.p_gd2);
   r.steady["sigma_over_gd2"] = steady(v.s_gd2);

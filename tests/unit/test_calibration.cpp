@@ -11,6 +11,7 @@
 #include "analysis/error_estimates.hpp"
 #include "analysis/steady_series.hpp"
 #include "core/rng.hpp"
+#include "measure/batch_means.hpp"
 #include "measure/block_average.hpp"
 
 using namespace cdrheo;
@@ -108,7 +109,7 @@ TEST(Calibration, SteadySeriesGiveTheStoredSteadyValues) {
   const app::ShearPointResult r = app::run_shear_point(pt, "test", true);
   const auto series = app::shear_steady_series(r);
   for (const auto& q : app::calibrated_shear_quantities()) {
-    const measure::MeanError me = measure::block_average(series.at(q));
+    const measure::MeanError me = measure::batch_means(series.at(q));
     EXPECT_EQ(me.mean, r.steady.at(q).mean) << q;
     EXPECT_EQ(me.error, r.steady.at(q).error) << q;
   }
