@@ -112,7 +112,7 @@ std::string values_html(const H5Summary& h) {
     rows.push_back({v.group, v.name, with_error(v.value, v.error), v.spread ? "sd" : "SE"});
   const std::string t = table({"group", "quantity", "value ± error", "error is"}, rows, "data");
   const std::string head = std::to_string(rows.size()) +
-                           " values with error bars (SE: block-averaging standard error; sd: spread)";
+                           " values with error bars (SE: standard error of the mean; sd: spread)";
   if (rows.size() <= 16) return "<p><b>Key numbers</b> (" + escape(head) + ")</p>\n" + t;
   return "<details><summary><b>Key numbers</b>: " + escape(head) + "</summary>\n" + t + "</details>\n";
 }

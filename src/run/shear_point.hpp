@@ -45,7 +45,7 @@ struct ShearPointResult {
   ShearPoint point;
   ShearSeries series;
   std::vector<double> alpha;
-  // Steady averages with block-averaging errors, keyed by name
+  // Steady averages with batch-means errors, keyed by name
   // (p_over_gd2, sigma_over_gd2, T_over_gd2, sigma_over_p, gd_over_sqrtT,
   // T_over_p, N1, alpha, inertial_number, sweeps).
   std::map<std::string, measure::MeanError> steady;
