@@ -46,8 +46,8 @@ class FigureOutput {
   // two independent means where the errors are honest, 2.5 SD at the worst
   // point measured (ratio 1.71). One run: 4 x (3 x its within-run error:
   // batch means for shear, blocking for the incline bulk), the within-run
-  // errors of one quick run being up to 1.8x too small pooled over points
-  // (the incline's T/p), 2.2x at the worst point.
+  // errors of one quick run being up to 1.8x too small (the incline's T/p;
+  // a shear run's 1.4x at the worst calibration point).
   void golden_steady(const std::string& key, const measure::MeanError& me, std::size_t replicas = 1);
 
   // A value the plot labels itself with (the nu and mu run, ...): a line
