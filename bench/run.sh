@@ -2,8 +2,10 @@
 # `make bench`: wall seconds per unit strain at N = 2500, nu = 0.8, for
 # mu = 0 and mu = 0.4, at the default dt and tolerance, on 1 and 2 threads,
 # against plain Gauss-Seidel; the packing generator's time at N = 2500 and
-# 10^4; and the solver's work-precision table. One line per case in
-# bench/results/shear_bench.txt (the file is rewritten each time).
+# 10^4; the NLGS sweep alone in simple shear and the incline at the quick
+# and the paper pile sizes (kernel_bench.txt); and the solver's
+# work-precision table. One line per case in bench/results/shear_bench.txt
+# (the file is rewritten each time).
 # Usage: bench/run.sh BUILD_DIR
 set -euo pipefail
 build=${1:?build dir}
@@ -21,6 +23,11 @@ done
 "$build/shear_bench" --preset paper --mu 0.4 --strain 2 --avg-from 1 --threads 1 --relax 1 --out "$top/bench/results"
 # The packing generator alone (the set-up of every shear point).
 "$build/packing_bench" --Ns 2500,10000 --nu 0.8 > "$top/bench/results/packing_bench.txt"
+# The sweep alone in both scenes: quick sizes, then the paper's pile (H = 50 <D>) beside a cell with as many contacts.
+{
+  "$build/kernel_bench"
+  "$build/kernel_bench" --H 50 --N 1000 --theta-mu0 20 --theta-mu 24 --reps 3
+} > "$top/bench/results/kernel_bench.txt"
 # Solver work-precision on real steps (tolerance x over-relaxation).
 "$build/nlgs_bench" --nu 0.8 --mu 0 --states 10 > "$top/bench/results/nlgs_relax_mu0.txt"
 "$build/nlgs_bench" --nu 0.78 --mu 0.4 --states 6 > "$top/bench/results/nlgs_relax_mu0.4.txt"

@@ -1,0 +1,124 @@
+// The NLGS sweep alone, in both scenes: from a flowing state of simple shear
+// and of the incline (quick sizes by default), the contact set and grains
+// after one step are copied and swept a fixed number of times (tolerance 0,
+// so every solve runs to --sweeps), best of --reps. The time per contact
+// update is then the kernel's, without neighbour lists, geometry, packing,
+// deposition or sampling, which whole-run figures (shear_bench's
+// cpu_ns_per_update, the paper profile of docs/benchmarks.md) include.
+// Usage: kernel_bench [--N 400] [--nu 0.82] [--H 20] [--theta-mu0 12] [--theta-mu 21]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <limits>
+
+#include "cli/cli.hpp"
+#include "contact/nlgs.hpp"
+#include "core/material.hpp"
+#include "scene/incline.hpp"
+#include "scene/packing.hpp"
+#include "scene/simple_shear.hpp"
+
+using namespace cdrheo;
+
+namespace {
+
+struct KernelTime {
+  std::size_t contacts = 0;
+  int sweeps = 0;
+  double ns_per_update = std::numeric_limits<double>::infinity();
+};
+
+// Best of `reps` solves of copies of (c, g), each `sweeps` sweeps long.
+KernelTime time_sweeps(const ContactSet& c, const Grains& g, double mu, double relax, int sweeps, int reps) {
+  SolverParams p;
+  p.tol = 0.0;  // sum|dP| <= 0 never holds on a live state: the solve runs to the cap
+  p.max_sweeps = sweeps;
+  p.mu = mu;
+  p.relax = relax;
+  KernelTime k;
+  k.contacts = c.size();
+  for (int r = 0; r < reps; ++r) {
+    ContactSet cc = c;
+    Grains gg = g;
+    const auto t0 = std::chrono::steady_clock::now();
+    const SolveResult res = nlgs_solve(cc, gg, p);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    k.sweeps = res.sweeps;
+    k.ns_per_update = std::min(k.ns_per_update, 1e9 * s / (static_cast<double>(res.sweeps) * cc.size()));
+  }
+  return k;
+}
+
+void print(const char* scene, double mu, std::size_t n, const KernelTime& k) {
+  std::printf("%s %g %zu %zu %d %.2f\n", scene, mu, n, k.contacts, k.sweeps, k.ns_per_update);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return app::run_main("kernel_bench", argc, argv, [](app::Cli& cli) {
+    auto& common = cli.common();
+    for (const char* name : {"--preset", "--study", "--out", "--no-plot", "--threads", "--quiet"}) cli.remove(name);
+    long n = 400;
+    double nu = 0.82, H = 20, theta0 = 12, theta_mu = 21, mu_f = 0.4, relax = 1.5, flow_time = 40;
+    int sweeps = 100, reps = 5;
+    cli.add_count("--N", n, 2, "grains of the sheared cell");
+    cli.add_range("--nu", nu, 0.0, 0.9, "packing fraction of the sheared cell", "dimensionless", true, true);
+    cli.add_range("--H", H, 2.0, 1000.0, "incline pile height", "mean diameters", true, true);
+    cli.add_range("--theta-mu0", theta0, 0.0, 89.0, "incline angle at mu = 0", "degrees", true, true);
+    cli.add_range("--theta-mu", theta_mu, 0.0, 89.0, "incline angle at the frictional mu", "degrees", true, true);
+    cli.add_range("--mu", mu_f, 0.0, 10.0, "the frictional case's friction coefficient", "dimensionless", true, false);
+    cli.add_range("--flow-time", flow_time, 0.0, 1e5, "incline flow before the timed state, after the tilt",
+                  "sqrt(length/g)", false, false);
+    cli.add_count("--sweeps", sweeps, 1, "sweeps per timed solve");
+    cli.add_count("--reps", reps, 1, "timed solves per case (the best is reported)");
+    cli.parse();
+    const Material mat;
+    const auto seed = static_cast<std::uint64_t>(common.seed);
+    std::printf("# kernel_bench: NLGS sweeps alone, %d per solve, best of %d, relax %g, one thread\n", sweeps, reps, relax);
+    std::printf("# shear: N = %ld, nu = %g, dt*gd = 1e-3, tol 1e-3, after strain 1; incline: H = %g <D>, Lx = 20 <D>, "
+                "dt 0.004, tol 1e-3, %g time units after the tilt\n", n, nu, H, flow_time);
+    std::printf("# scene mu grains contacts sweeps ns_per_contact_update\n");
+    for (const double mu : {0.0, mu_f}) {
+      ShearParams sp;
+      sp.mu = mu;
+      sp.dstrain = 1e-3;
+      sp.tol = 1e-3;
+      sp.relax = relax;
+      const Packing pk = make_packing(static_cast<std::size_t>(n), nu, mat, seed);
+      SimpleShear shear(sp, pk.grains, pk.cell);
+      while (shear.strain() < 1.0) shear.step();
+      print("shear", mu, shear.grains().size(), time_sweeps(shear.contacts(), shear.grains(), mu, relax, sweeps, reps));
+
+      InclineParams ip;
+      ip.mu = mu;
+      ip.dt = 0.004;
+      ip.tol = 1e-3;
+      ip.relax = relax;
+      PileOptions opt;
+      opt.H_D = H;
+      opt.settle_dt = 0.008;
+      PileInfo info;
+      const auto t0 = std::chrono::steady_clock::now();
+      Incline incline = make_settled_pile(opt, ip, mat, seed, &info);
+      const double settle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const std::int64_t settle_steps = incline.steps();
+      const auto t1 = std::chrono::steady_clock::now();
+      incline.set_angle_deg(mu > 0 ? theta_mu : theta0);
+      const double t_end = incline.time() + flow_time;
+      double updates = 0;  // sweeps x contacts of the flow's steps
+      while (incline.time() < t_end) {
+        incline.step();
+        updates += static_cast<double>(incline.last().sweeps) * static_cast<double>(incline.last().contacts);
+      }
+      const double flow_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+      std::printf("# incline mu = %g: deposition %.2f s (%lld steps); flow %.2f s (%lld steps), %.2f ns per contact "
+                  "update counting the whole step\n", mu, settle_s, static_cast<long long>(settle_steps), flow_s,
+                  static_cast<long long>(incline.steps() - settle_steps), 1e9 * flow_s / updates);
+      print("incline", mu, incline.grains().size(),
+            time_sweeps(incline.contacts(), incline.grains(), mu, relax, sweeps, reps));
+    }
+    return 0;
+  });
+}
