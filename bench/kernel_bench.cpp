@@ -108,14 +108,20 @@ int main(int argc, char** argv) {
       incline.set_angle_deg(mu > 0 ? theta_mu : theta0);
       const double t_end = incline.time() + flow_time;
       double updates = 0;  // sweeps x contacts of the flow's steps
+      long rebuilds = 0, sweeps_total = 0;
       while (incline.time() < t_end) {
         incline.step();
         updates += static_cast<double>(incline.last().sweeps) * static_cast<double>(incline.last().contacts);
+        rebuilds += incline.last().rebuilt ? 1 : 0;
+        sweeps_total += incline.last().sweeps;
       }
       const double flow_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-      std::printf("# incline mu = %g: deposition %.2f s (%lld steps); flow %.2f s (%lld steps), %.2f ns per contact "
-                  "update counting the whole step\n", mu, settle_s, static_cast<long long>(settle_steps), flow_s,
-                  static_cast<long long>(incline.steps() - settle_steps), 1e9 * flow_s / updates);
+      const auto flow_steps = static_cast<long long>(incline.steps() - settle_steps);
+      std::printf("# incline mu = %g: deposition %.2f s (%lld steps); flow %.2f s (%lld steps, %.1f sweeps and a "
+                  "list rebuild every %.2f steps on average), %.2f ns per contact update counting the whole step\n",
+                  mu, settle_s, static_cast<long long>(settle_steps), flow_s, flow_steps,
+                  flow_steps > 0 ? static_cast<double>(sweeps_total) / static_cast<double>(flow_steps) : 0.0,
+                  rebuilds ? static_cast<double>(flow_steps) / static_cast<double>(rebuilds) : 0.0, 1e9 * flow_s / updates);
       print("incline", mu, incline.grains().size(),
             time_sweeps(incline.contacts(), incline.grains(), mu, relax, sweeps, reps));
     }
