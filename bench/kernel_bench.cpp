@@ -109,6 +109,16 @@ int main(int argc, char** argv) {
       const double t_end = incline.time() + flow_time;
       double updates = 0;  // sweeps x contacts of the flow's steps
       long rebuilds = 0, sweeps_total = 0;
+      // From each step's start to the end of its solve (lists, geometry, warm
+      // start, sweeps), split by whether the step rebuilt its list.
+      std::chrono::steady_clock::time_point step_start;
+      double solve_s[2] = {0, 0}, solve_updates[2] = {0, 0};
+      incline.set_observer({.start = [&](const Incline&) { step_start = std::chrono::steady_clock::now(); },
+                            .solved = [&](const Incline& s) {
+                              const int k = s.last().rebuilt ? 1 : 0;
+                              solve_s[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+                              solve_updates[k] += static_cast<double>(s.last().sweeps) * static_cast<double>(s.last().contacts);
+                            }});
       while (incline.time() < t_end) {
         incline.step();
         updates += static_cast<double>(incline.last().sweeps) * static_cast<double>(incline.last().contacts);
@@ -122,6 +132,10 @@ int main(int argc, char** argv) {
                   mu, settle_s, static_cast<long long>(settle_steps), flow_s, flow_steps,
                   flow_steps > 0 ? static_cast<double>(sweeps_total) / static_cast<double>(flow_steps) : 0.0,
                   rebuilds ? static_cast<double>(flow_steps) / static_cast<double>(rebuilds) : 0.0, 1e9 * flow_s / updates);
+      incline.set_observer({});
+      std::printf("# incline mu = %g: start of step to end of solve, ns per contact update: %.2f in steps without a "
+                  "list rebuild, %.2f in steps with one\n", mu, 1e9 * solve_s[0] / solve_updates[0],
+                  1e9 * solve_s[1] / solve_updates[1]);
       print("incline", mu, incline.grains().size(),
             time_sweeps(incline.contacts(), incline.grains(), mu, relax, sweeps, reps));
     }
