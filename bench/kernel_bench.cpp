@@ -54,6 +54,65 @@ void print(const char* scene, double mu, std::size_t n, const KernelTime& k) {
   std::fflush(stdout);
 }
 
+// The incline's flow, both cases' common inputs.
+struct InclineCase {
+  double H, relax, flow_time;
+  Material mat;
+  std::uint64_t seed;
+};
+
+// Deposition, tilt to theta and flow_time of flow; prints the flow's costs
+// (whole steps, and each step to the end of its solve split by whether it
+// rebuilt its list) and returns the flowing incline.
+Incline flowing_incline(const InclineCase& c, double mu, double theta) {
+  InclineParams ip;
+  ip.mu = mu;
+  ip.dt = 0.004;
+  ip.tol = 1e-3;
+  ip.relax = c.relax;
+  PileOptions opt;
+  opt.H_D = c.H;
+  opt.settle_dt = 0.008;
+  PileInfo info;
+  const auto t0 = std::chrono::steady_clock::now();
+  Incline incline = make_settled_pile(opt, ip, c.mat, c.seed, &info);
+  const double settle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::int64_t settle_steps = incline.steps();
+  const auto t1 = std::chrono::steady_clock::now();
+  incline.set_angle_deg(theta);
+  const double t_end = incline.time() + c.flow_time;
+  double updates = 0;  // sweeps x contacts of the flow's steps
+  long rebuilds = 0, sweeps_total = 0;
+  // From each step's start to the end of its solve (lists, geometry, warm
+  // start, sweeps), split by whether the step rebuilt its list.
+  std::chrono::steady_clock::time_point step_start;
+  double solve_s[2] = {0, 0}, solve_updates[2] = {0, 0};
+  incline.set_observer({.start = [&](const Incline&) { step_start = std::chrono::steady_clock::now(); },
+                        .solved = [&](const Incline& s) {
+                          const int k = s.last().rebuilt ? 1 : 0;
+                          solve_s[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+                          solve_updates[k] += static_cast<double>(s.last().sweeps) * static_cast<double>(s.last().contacts);
+                        }});
+  while (incline.time() < t_end) {
+    incline.step();
+    updates += static_cast<double>(incline.last().sweeps) * static_cast<double>(incline.last().contacts);
+    rebuilds += incline.last().rebuilt ? 1 : 0;
+    sweeps_total += incline.last().sweeps;
+  }
+  const double flow_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  const auto flow_steps = static_cast<long long>(incline.steps() - settle_steps);
+  std::printf("# incline mu = %g: deposition %.2f s (%lld steps); flow %.2f s (%lld steps, %.1f sweeps and a "
+              "list rebuild every %.2f steps on average), %.2f ns per contact update counting the whole step\n",
+              mu, settle_s, static_cast<long long>(settle_steps), flow_s, flow_steps,
+              flow_steps > 0 ? static_cast<double>(sweeps_total) / static_cast<double>(flow_steps) : 0.0,
+              rebuilds ? static_cast<double>(flow_steps) / static_cast<double>(rebuilds) : 0.0, 1e9 * flow_s / updates);
+  incline.set_observer({});
+  std::printf("# incline mu = %g: start of step to end of solve, ns per contact update: %.2f in steps without a "
+              "list rebuild, %.2f in steps with one\n", mu, 1e9 * solve_s[0] / solve_updates[0],
+              1e9 * solve_s[1] / solve_updates[1]);
+  return incline;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -91,51 +150,7 @@ int main(int argc, char** argv) {
       while (shear.strain() < 1.0) shear.step();
       print("shear", mu, shear.grains().size(), time_sweeps(shear.contacts(), shear.grains(), mu, relax, sweeps, reps));
 
-      InclineParams ip;
-      ip.mu = mu;
-      ip.dt = 0.004;
-      ip.tol = 1e-3;
-      ip.relax = relax;
-      PileOptions opt;
-      opt.H_D = H;
-      opt.settle_dt = 0.008;
-      PileInfo info;
-      const auto t0 = std::chrono::steady_clock::now();
-      Incline incline = make_settled_pile(opt, ip, mat, seed, &info);
-      const double settle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const std::int64_t settle_steps = incline.steps();
-      const auto t1 = std::chrono::steady_clock::now();
-      incline.set_angle_deg(mu > 0 ? theta_mu : theta0);
-      const double t_end = incline.time() + flow_time;
-      double updates = 0;  // sweeps x contacts of the flow's steps
-      long rebuilds = 0, sweeps_total = 0;
-      // From each step's start to the end of its solve (lists, geometry, warm
-      // start, sweeps), split by whether the step rebuilt its list.
-      std::chrono::steady_clock::time_point step_start;
-      double solve_s[2] = {0, 0}, solve_updates[2] = {0, 0};
-      incline.set_observer({.start = [&](const Incline&) { step_start = std::chrono::steady_clock::now(); },
-                            .solved = [&](const Incline& s) {
-                              const int k = s.last().rebuilt ? 1 : 0;
-                              solve_s[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
-                              solve_updates[k] += static_cast<double>(s.last().sweeps) * static_cast<double>(s.last().contacts);
-                            }});
-      while (incline.time() < t_end) {
-        incline.step();
-        updates += static_cast<double>(incline.last().sweeps) * static_cast<double>(incline.last().contacts);
-        rebuilds += incline.last().rebuilt ? 1 : 0;
-        sweeps_total += incline.last().sweeps;
-      }
-      const double flow_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-      const auto flow_steps = static_cast<long long>(incline.steps() - settle_steps);
-      std::printf("# incline mu = %g: deposition %.2f s (%lld steps); flow %.2f s (%lld steps, %.1f sweeps and a "
-                  "list rebuild every %.2f steps on average), %.2f ns per contact update counting the whole step\n",
-                  mu, settle_s, static_cast<long long>(settle_steps), flow_s, flow_steps,
-                  flow_steps > 0 ? static_cast<double>(sweeps_total) / static_cast<double>(flow_steps) : 0.0,
-                  rebuilds ? static_cast<double>(flow_steps) / static_cast<double>(rebuilds) : 0.0, 1e9 * flow_s / updates);
-      incline.set_observer({});
-      std::printf("# incline mu = %g: start of step to end of solve, ns per contact update: %.2f in steps without a "
-                  "list rebuild, %.2f in steps with one\n", mu, 1e9 * solve_s[0] / solve_updates[0],
-                  1e9 * solve_s[1] / solve_updates[1]);
+      Incline incline = flowing_incline({H, relax, flow_time, mat, seed}, mu, mu > 0 ? theta_mu : theta0);
       print("incline", mu, incline.grains().size(),
             time_sweeps(incline.contacts(), incline.grains(), mu, relax, sweeps, reps));
     }
