@@ -10,7 +10,9 @@
 #include <chrono>
 #include <cstdio>
 #include <limits>
+#include <string>
 
+#include "base/format.hpp"
 #include "cli/cli.hpp"
 #include "contact/nlgs.hpp"
 #include "core/material.hpp"
@@ -107,9 +109,11 @@ Incline flowing_incline(const InclineCase& c, double mu, double theta) {
               flow_steps > 0 ? static_cast<double>(sweeps_total) / static_cast<double>(flow_steps) : 0.0,
               rebuilds ? static_cast<double>(flow_steps) / static_cast<double>(rebuilds) : 0.0, 1e9 * flow_s / updates);
   incline.set_observer({});
-  std::printf("# incline mu = %g: start of step to end of solve, ns per contact update: %.2f in steps without a "
-              "list rebuild, %.2f in steps with one\n", mu, 1e9 * solve_s[0] / solve_updates[0],
-              1e9 * solve_s[1] / solve_updates[1]);
+  auto per_update = [&](int k) {
+    return solve_updates[k] > 0 ? fmt("%.2f", 1e9 * solve_s[k] / solve_updates[k]) : std::string("(no such step)");
+  };
+  std::printf("# incline mu = %g: start of step to end of solve, ns per contact update: %s in steps without a "
+              "list rebuild, %s in steps with one\n", mu, per_update(0).c_str(), per_update(1).c_str());
   return incline;
 }
 
@@ -129,7 +133,7 @@ int main(int argc, char** argv) {
     cli.add_range("--theta-mu", theta_mu, 0.0, 89.0, "incline angle at the frictional mu", "degrees", true, true);
     cli.add_range("--mu", mu_f, 0.0, 10.0, "the frictional case's friction coefficient", "dimensionless", true, false);
     cli.add_range("--flow-time", flow_time, 0.0, 1e5, "incline flow before the timed state, after the tilt",
-                  "sqrt(length/g)", false, false);
+                  "sqrt(length/g)", true, false);
     cli.add_count("--sweeps", sweeps, 1, "sweeps per timed solve");
     cli.add_count("--reps", reps, 1, "timed solves per case (the best is reported)");
     cli.parse();

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "base/error.hpp"
+#include "measure/statistics.hpp"
 
 namespace cdrheo::measure {
 
@@ -23,13 +24,7 @@ MeanError batch_means(const std::vector<double>& x, std::size_t batches) {
     for (std::size_t i = lo; i < hi; ++i) s += x[i] - x[0];
     m[b] = s / static_cast<double>(hi - lo);
   }
-  double mm = 0.0;
-  for (double v : m) mm += v;
-  mm /= static_cast<double>(batches);
-  double var = 0.0;
-  for (double v : m) var += (v - mm) * (v - mm);
-  var /= static_cast<double>(batches - 1);
-  return {x[0] + total / static_cast<double>(n), std::sqrt(var / static_cast<double>(batches)), n, n / batches};
+  return {x[0] + total / static_cast<double>(n), sd(m) / std::sqrt(static_cast<double>(batches)), n, n / batches};
 }
 
 }  // namespace cdrheo::measure

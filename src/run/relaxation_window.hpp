@@ -43,7 +43,8 @@ std::string window_text(const ShearPoint& pt);
 // pt.window_relaxations s_E after it; a longer run goes at least 25% beyond
 // now.to (fewer, larger extensions), ends on a whole series row, and never
 // past pt.max_strain, where the start is pulled back to the run's second
-// half if needed (never before now.from) and the window marked short. Returns now when the window is long enough.
+// half if needed (never before now.from) and the window marked short.
+// Returns now when the window is long enough.
 ShearWindow next_window(const ShearPoint& pt, const ShearSeries& s, const ShearWindow& now);
 
 }  // namespace cdrheo::app
