@@ -15,6 +15,7 @@
 #include "base/format.hpp"
 #include "cli/cli.hpp"
 #include "contact/nlgs.hpp"
+#include "contact/verlet_list.hpp"
 #include "core/material.hpp"
 #include "scene/incline.hpp"
 #include "scene/packing.hpp"
@@ -57,6 +58,18 @@ void print(const char* scene, double mu, std::size_t n, const KernelTime& k) {
 }
 
 // The incline's flow, both cases' common inputs.
+// Seconds per Verlet list build over the incline's grains (best of 5 rounds of 100).
+double time_list_build(const Incline& incline) {
+  VerletList list(incline.params().skin);
+  double best = 1e300;
+  for (int r = 0; r < 5; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < 100; ++k) list.build(incline.grains(), incline.strip());
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 100);
+  }
+  return best;
+}
+
 struct InclineCase {
   double H, relax, flow_time;
   Material mat;
@@ -88,12 +101,13 @@ Incline flowing_incline(const InclineCase& c, double mu, double theta) {
   // From each step's start to the end of its solve (lists, geometry, warm
   // start, sweeps), split by whether the step rebuilt its list.
   std::chrono::steady_clock::time_point step_start;
-  double solve_s[2] = {0, 0}, solve_updates[2] = {0, 0};
+  double solve_s[2] = {0, 0}, solve_sweeps[2] = {0, 0}, solve_steps[2] = {0, 0};
   incline.set_observer({.start = [&](const Incline&) { step_start = std::chrono::steady_clock::now(); },
                         .solved = [&](const Incline& s) {
                           const int k = s.last().rebuilt ? 1 : 0;
                           solve_s[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
-                          solve_updates[k] += static_cast<double>(s.last().sweeps) * static_cast<double>(s.last().contacts);
+                          solve_sweeps[k] += s.last().sweeps;
+                          solve_steps[k] += 1;
                         }});
   while (incline.time() < t_end) {
     incline.step();
@@ -109,11 +123,17 @@ Incline flowing_incline(const InclineCase& c, double mu, double theta) {
               flow_steps > 0 ? static_cast<double>(sweeps_total) / static_cast<double>(flow_steps) : 0.0,
               rebuilds ? static_cast<double>(flow_steps) / static_cast<double>(rebuilds) : 0.0, 1e9 * flow_s / updates);
   incline.set_observer({});
-  auto per_update = [&](int k) {
-    return solve_updates[k] > 0 ? fmt("%.2f", 1e9 * solve_s[k] / solve_updates[k]) : std::string("(no such step)");
+  // Per step, not per update: the steps that rebuild need other sweep
+  // counts than those that do not, so a per-update split would charge the
+  // rebuild's fixed cost to fewer or more updates.
+  auto per_step = [&](int k) {
+    return solve_steps[k] > 0 ? fmt("%.0f us", 1e6 * solve_s[k] / solve_steps[k]) + " and " +
+                                    fmt("%.1f sweeps", solve_sweeps[k] / solve_steps[k])
+                              : std::string("(no such step)");
   };
-  std::printf("# incline mu = %g: start of step to end of solve, ns per contact update: %s in steps without a "
-              "list rebuild, %s in steps with one\n", mu, per_update(0).c_str(), per_update(1).c_str());
+  std::printf("# incline mu = %g: start of step to end of solve, per step: %s without a list rebuild, %s with one; "
+              "the list build alone on the final state %.0f us\n", mu, per_step(0).c_str(), per_step(1).c_str(),
+              1e6 * time_list_build(incline));
   return incline;
 }
 

@@ -24,18 +24,25 @@ std::uint64_t key(std::uint32_t a, std::uint32_t b) {
 template <class Geometry>
 void VerletList::build_grid(const Grains& g, const Geometry& geo, const Grid& G) {
   const std::size_t n = g.size();
-  auto consider = [&](std::uint32_t a, std::uint32_t b) {
-    const Separation s = geo.separation(g.x[a], g.y[a], g.x[b], g.y[b]);
-    const double d = std::sqrt(s.dx * s.dx + s.dy * s.dy);
-    if (d - g.r[a] - g.r[b] < skin_) pairs_.push_back(a < b ? key(a, b) : key(b, a));
-  };
   const int ncx = G.ncx, ncy = G.ncy;
-  std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(ncx) * ncy);
   auto col_of = [&](double v) { return std::clamp(static_cast<int>((v - G.x0) / G.csx), 0, ncx - 1); };
   auto row_of = [&](double v) { return std::clamp(static_cast<int>((v - G.y0) / G.csy), 0, ncy - 1); };
-  for (std::uint32_t a = 0; a < n; ++a) cells[row_of(g.y[a]) * ncx + col_of(g.x[a])].push_back(a);
+  // Grains by cell, compressed (counting sort: no allocation per cell, each
+  // cell's grains in increasing index).
+  const std::size_t cells = static_cast<std::size_t>(ncx) * ncy;
+  cell_begin_.assign(cells + 1, 0);
+  cell_of_.resize(n);
   for (std::uint32_t a = 0; a < n; ++a) {
-    const int cy = row_of(g.y[a]);
+    cell_of_[a] = static_cast<std::uint32_t>(row_of(g.y[a]) * ncx + col_of(g.x[a]));
+    ++cell_begin_[cell_of_[a] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
+  cell_grains_.resize(n);
+  cell_fill_.assign(cell_begin_.begin(), cell_begin_.end() - 1);
+  for (std::uint32_t a = 0; a < n; ++a) cell_grains_[cell_fill_[cell_of_[a]]++] = a;
+  for (std::uint32_t a = 0; a < n; ++a) {
+    const std::size_t first = pairs_.size();
+    const int cy = static_cast<int>(cell_of_[a]) / ncx;
     for (int dyc = -1; dyc <= 1; ++dyc) {
       int row = cy + dyc;
       // Rows seen across the top (bottom) boundary are images shifted by
@@ -53,21 +60,35 @@ void VerletList::build_grid(const Grains& g, const Geometry& geo, const Grid& G)
       }
       const double xlo = g.x[a] - shift - cutoff_;
       const int c0 = static_cast<int>(std::floor((xlo - G.x0) / G.csx));
+      int c0_wrapped = c0 % ncx;  // one division per row, not two per column
+      if (c0_wrapped < 0) c0_wrapped += ncx;
       int seen[3];
       int nseen = 0;
       for (int k = 0; k < 3; ++k) {
-        const int col = ((c0 + k) % ncx + ncx) % ncx;
+        int col = c0_wrapped + k;
+        while (col >= ncx) col -= ncx;
         if (std::find(seen, seen + nseen, col) != seen + nseen) continue;
         seen[nseen++] = col;
-        for (std::uint32_t b : cells[row * ncx + col])
-          if (b > a) consider(a, b);
+        const std::size_t cell = static_cast<std::size_t>(row) * ncx + col;
+        for (std::uint32_t q = cell_begin_[cell]; q < cell_begin_[cell + 1]; ++q) {
+          const std::uint32_t b = cell_grains_[q];
+          if (b <= a) continue;
+          const Separation s = geo.separation(g.x[a], g.y[a], g.x[b], g.y[b]);
+          const double d2 = s.dx * s.dx + s.dy * s.dy, reach = g.r[a] + g.r[b] + skin_;
+          // Far beyond the reach by much more than round-off: out without the
+          // square root; the rest take the exact test below.
+          if (d2 > reach * reach * (1.0 + 1e-9)) continue;
+          if (std::sqrt(d2) - g.r[a] - g.r[b] < skin_) pairs_.push_back(key(a, b));
+        }
       }
     }
+    // Grain a's partners, found cell by cell, in increasing order: the list
+    // is then sorted by (a, b) as a whole.
+    std::sort(pairs_.begin() + static_cast<std::ptrdiff_t>(first), pairs_.end());
   }
 }
 
 void VerletList::reset_motion(std::size_t n) {
-  std::sort(pairs_.begin(), pairs_.end());
   ux_.assign(n, 0.0);
   uy_.assign(n, 0.0);
   max_disp2_ = 0.0;
@@ -90,7 +111,7 @@ void VerletList::build(const Grains& g, const LeesEdwardsCell& cell) {
 
   pairs_.clear();
   const int nc = static_cast<int>(std::floor(L / cutoff_));
-  if (nc < 3) {  // small cells: all pairs
+  if (nc < 3) {  // small cells: all pairs, found in sorted order
     for (std::uint32_t a = 0; a < n; ++a)
       for (std::uint32_t b = a + 1; b < n; ++b) {
         const Separation s = cell.separation(g.x[a], g.y[a], g.x[b], g.y[b]);

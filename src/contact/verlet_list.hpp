@@ -88,6 +88,8 @@ class VerletList {
   double max_disp2_ = 0.0;
   double strain_since_build_ = 0.0;
   long builds_ = 0;
+  // The cell grid of the last build (kept to reuse the memory).
+  std::vector<std::uint32_t> cell_begin_, cell_fill_, cell_of_, cell_grains_;
 };
 
 }  // namespace cdrheo

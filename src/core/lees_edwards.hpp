@@ -9,6 +9,8 @@
 // plain doubly periodic box (used by packing generation).
 #include <cmath>
 
+#include "core/nearest_integer.hpp"
+
 namespace cdrheo {
 
 struct Separation {
@@ -51,7 +53,7 @@ class LeesEdwardsCell {
       dx += offset_;
       iy = 1;
     }
-    dx -= L_ * std::nearbyint(dx * inv_L_);
+    dx -= L_ * nearest_integer(dx * inv_L_);
     return {dx, dy, iy};
   }
 

@@ -9,6 +9,8 @@
 // business, not the geometry's.
 #include <cmath>
 
+#include "core/nearest_integer.hpp"
+
 #include "core/lees_edwards.hpp"  // Separation
 
 namespace cdrheo {
@@ -25,7 +27,7 @@ class PeriodicStrip {
   // (it refuses a strip narrower than twice its cutoff).
   Separation separation(double xi, double yi, double xj, double yj) const {
     double dx = xj - xi;
-    dx -= Lx_ * std::nearbyint(dx * inv_Lx_);
+    dx -= Lx_ * nearest_integer(dx * inv_Lx_);
     return {dx, yj - yi, 0};
   }
 

@@ -85,42 +85,45 @@ bool Incline::needs_rebuild() const {
 void Incline::rebuild_contacts() {
   verlet_.build(g_, strip_);
   const auto& pairs = verlet_.pairs();
-  auto key_of = [](const ContactSet& c, std::size_t k) {
-    return (static_cast<std::uint64_t>(c.i[k]) << 32) | c.j[k];
-  };
   // Old contacts by key, for the warm start.
-  std::vector<std::size_t> old_order(c_.size());
-  std::iota(old_order.begin(), old_order.end(), std::size_t{0});
-  std::sort(old_order.begin(), old_order.end(),
-            [&](std::size_t a, std::size_t b) { return key_of(c_, a) < key_of(c_, b); });
+  std::vector<std::pair<std::uint64_t, std::size_t>> old(c_.size());
+  for (std::size_t k = 0; k < c_.size(); ++k) old[k] = {(static_cast<std::uint64_t>(c_.i[k]) << 32) | c_.j[k], k};
+  std::sort(old.begin(), old.end());
   struct Entry {
     std::uint32_t i, j;
-    double pn, pt, height;
+    double pn, pt;
   };
   std::vector<Entry> fresh;
+  std::vector<std::pair<double, std::size_t>> height;  // of the contact point (doubled), key-order position
   fresh.reserve(pairs.size());
-  std::size_t old = 0;
+  height.reserve(pairs.size());
+  std::size_t o = 0;
   for (const std::uint64_t key : pairs) {
     const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xffffffffu);
     if (g_.inv_m[a] == 0.0 && g_.inv_m[b] == 0.0) continue;
-    Entry e{a, b, 0.0, 0.0, g_.y[a] + g_.y[b]};
-    while (old < old_order.size() && key_of(c_, old_order[old]) < key) ++old;
-    if (old < old_order.size() && key_of(c_, old_order[old]) == key) {
-      e.pn = c_.pn[old_order[old]];
-      e.pt = c_.pt[old_order[old]];
+    Entry e{a, b, 0.0, 0.0};
+    while (o < old.size() && old[o].first < key) ++o;
+    if (o < old.size() && old[o].first == key) {
+      e.pn = c_.pn[old[o].second];
+      e.pt = c_.pt[old[o].second];
     }
+    height.push_back({g_.y[a] + g_.y[b], fresh.size()});
     fresh.push_back(e);
   }
-  if (p_.contact_order != 0)
-    std::stable_sort(fresh.begin(), fresh.end(), [&](const Entry& a, const Entry& b) {
-      return p_.contact_order > 0 ? a.height > b.height : a.height < b.height;
+  // Equal heights keep the key order (the position breaks the tie).
+  if (p_.contact_order > 0)
+    std::sort(height.begin(), height.end(), [](const auto& x, const auto& y) {
+      return x.first > y.first || (x.first == y.first && x.second < y.second);
     });
+  else if (p_.contact_order < 0)
+    std::sort(height.begin(), height.end());
   c_.resize(fresh.size());
   for (std::size_t k = 0; k < fresh.size(); ++k) {
-    c_.i[k] = fresh[k].i;
-    c_.j[k] = fresh[k].j;
-    c_.pn[k] = fresh[k].pn;
-    c_.pt[k] = fresh[k].pt;
+    const Entry& e = fresh[height[k].second];
+    c_.i[k] = e.i;
+    c_.j[k] = e.j;
+    c_.pn[k] = e.pn;
+    c_.pt[k] = e.pt;
   }
   prepare_delassus(c_, g_, frictional());
 }

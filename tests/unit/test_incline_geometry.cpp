@@ -1,7 +1,8 @@
 // The incline's geometry: the periodic strip (separation and wrap across the
 // x boundary), the generalised Verlet list against brute force in both
 // geometries (the strip, and the Lees-Edwards cell the shear runs use), and
-// the rough base of touching fixed grains.
+// the rough base of touching fixed grains; the inlined rounding of the
+// minimum image against std::nearbyint.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "base/error.hpp"
 #include "core/lees_edwards.hpp"
 #include "core/material.hpp"
+#include "core/nearest_integer.hpp"
 #include "core/periodic_strip.hpp"
 #include "core/rng.hpp"
 #include "scene/incline.hpp"
@@ -62,6 +64,23 @@ TEST(PeriodicStrip, SeparationAcrossTheBoundary) {
   // y is never periodic: far apart in y stays far apart.
   d = s.separation(1.0, -100.0, 1.0, 100.0);
   EXPECT_DOUBLE_EQ(d.dy, 200.0);
+}
+
+// The inlined rounding of the minimum image gives std::nearbyint's value to
+// the bit: ties to even, both signs, near the 2^51 switch, and beyond it.
+TEST(NearestInteger, SameAsNearbyint) {
+  std::vector<double> q = {0.0, 0.3, 0.5, 0.7, 1.5, 2.5, -0.5, -1.5, -2.5, -0.7, 0.49999999999999994,
+                           std::nextafter(0.5, 1.0), 1e15 + 0.5, 2251799813685247.5, 2251799813685248.0,
+                           -2251799813685249.0, 1e300, -1e300};
+  cdrheo::Rng rng(7);
+  for (int k = 0; k < 100000; ++k) q.push_back(rng.uniform(-3.0, 3.0));
+  for (const double v : q) {
+    const double got = cdrheo::nearest_integer(v), want = std::nearbyint(v);
+    EXPECT_EQ(got, want) << v;  // equal as numbers (a -0 may come out +0)
+    EXPECT_EQ(v - got, v - want) << v;
+  }
+  EXPECT_TRUE(std::isnan(cdrheo::nearest_integer(std::nan(""))));
+  EXPECT_EQ(cdrheo::nearest_integer(INFINITY), INFINITY);
 }
 
 TEST(PeriodicStrip, WrapIntoZeroToLx) {
