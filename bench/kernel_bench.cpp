@@ -25,6 +25,11 @@ using namespace cdrheo;
 
 namespace {
 
+// Wall seconds since t0.
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 struct KernelTime {
   std::size_t contacts = 0;
   int sweeps = 0;
@@ -45,7 +50,7 @@ KernelTime time_sweeps(const ContactSet& c, const Grains& g, double mu, double r
     Grains gg = g;
     const auto t0 = std::chrono::steady_clock::now();
     const SolveResult res = nlgs_solve(cc, gg, p);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = seconds_since(t0);
     k.sweeps = res.sweeps;
     k.ns_per_update = std::min(k.ns_per_update, 1e9 * s / (static_cast<double>(res.sweeps) * cc.size()));
   }
@@ -57,7 +62,6 @@ void print(const char* scene, double mu, std::size_t n, const KernelTime& k) {
   std::fflush(stdout);
 }
 
-// The incline's flow, both cases' common inputs.
 // Seconds per Verlet list build over the incline's grains (best of 5 rounds of 100).
 double time_list_build(const Incline& incline) {
   VerletList list(incline.params().skin);
@@ -65,11 +69,12 @@ double time_list_build(const Incline& incline) {
   for (int r = 0; r < 5; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < 100; ++k) list.build(incline.grains(), incline.strip());
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 100);
+    best = std::min(best, seconds_since(t0) / 100);
   }
   return best;
 }
 
+// The incline's flow, both cases' common inputs.
 struct InclineCase {
   double H, relax, flow_time;
   Material mat;
@@ -91,7 +96,7 @@ Incline flowing_incline(const InclineCase& c, double mu, double theta) {
   PileInfo info;
   const auto t0 = std::chrono::steady_clock::now();
   Incline incline = make_settled_pile(opt, ip, c.mat, c.seed, &info);
-  const double settle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double settle_s = seconds_since(t0);
   const std::int64_t settle_steps = incline.steps();
   const auto t1 = std::chrono::steady_clock::now();
   incline.set_angle_deg(theta);
@@ -105,7 +110,7 @@ Incline flowing_incline(const InclineCase& c, double mu, double theta) {
   incline.set_observer({.start = [&](const Incline&) { step_start = std::chrono::steady_clock::now(); },
                         .solved = [&](const Incline& s) {
                           const int k = s.last().rebuilt ? 1 : 0;
-                          solve_s[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+                          solve_s[k] += seconds_since(step_start);
                           solve_sweeps[k] += s.last().sweeps;
                           solve_steps[k] += 1;
                         }});
@@ -115,7 +120,7 @@ Incline flowing_incline(const InclineCase& c, double mu, double theta) {
     rebuilds += incline.last().rebuilt ? 1 : 0;
     sweeps_total += incline.last().sweeps;
   }
-  const double flow_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  const double flow_s = seconds_since(t1);
   const auto flow_steps = static_cast<long long>(incline.steps() - settle_steps);
   std::printf("# incline mu = %g: deposition %.2f s (%lld steps); flow %.2f s (%lld steps, %.1f sweeps and a "
               "list rebuild every %.2f steps on average), %.2f ns per contact update counting the whole step\n",

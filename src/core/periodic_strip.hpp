@@ -9,9 +9,8 @@
 // business, not the geometry's.
 #include <cmath>
 
-#include "core/nearest_integer.hpp"
-
 #include "core/lees_edwards.hpp"  // Separation
+#include "core/nearest_integer.hpp"
 
 namespace cdrheo {
 

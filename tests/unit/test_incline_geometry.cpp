@@ -66,8 +66,9 @@ TEST(PeriodicStrip, SeparationAcrossTheBoundary) {
   EXPECT_DOUBLE_EQ(d.dy, 200.0);
 }
 
-// The inlined rounding of the minimum image gives std::nearbyint's value to
-// the bit: ties to even, both signs, near the 2^51 switch, and beyond it.
+// The inlined rounding of the minimum image gives std::nearbyint's value
+// (and the same dx - q): ties to even, both signs, near the 2^51 switch,
+// beyond it, NaN and infinity.
 TEST(NearestInteger, SameAsNearbyint) {
   std::vector<double> q = {0.0, 0.3, 0.5, 0.7, 1.5, 2.5, -0.5, -1.5, -2.5, -0.7, 0.49999999999999994,
                            std::nextafter(0.5, 1.0), 1e15 + 0.5, 2251799813685247.5, 2251799813685248.0,
