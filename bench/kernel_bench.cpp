@@ -6,6 +6,7 @@
 // deposition or sampling, which whole-run figures (shear_bench's
 // cpu_ns_per_update, the paper profile of docs/benchmarks.md) include.
 // Usage: kernel_bench [--N 400] [--nu 0.82] [--H 20] [--theta-mu0 12] [--theta-mu 21]
+//                     [--anderson 0] (the incline flow's mixing)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -20,6 +21,7 @@
 #include "scene/incline.hpp"
 #include "scene/packing.hpp"
 #include "scene/simple_shear.hpp"
+#include "study/solver_options.hpp"
 
 using namespace cdrheo;
 
@@ -77,6 +79,7 @@ double time_list_build(const Incline& incline) {
 // The incline's flow, both cases' common inputs.
 struct InclineCase {
   double H, relax, flow_time;
+  int anderson, anderson_period;  // the flow's NLGS mixing (the timed sweeps have none)
   Material mat;
   std::uint64_t seed;
 };
@@ -90,6 +93,8 @@ Incline flowing_incline(const InclineCase& c, double mu, double theta) {
   ip.dt = 0.004;
   ip.tol = 1e-3;
   ip.relax = c.relax;
+  ip.anderson = c.anderson;
+  ip.anderson_period = c.anderson_period;
   PileOptions opt;
   opt.H_D = c.H;
   opt.settle_dt = 0.008;
@@ -150,7 +155,7 @@ int main(int argc, char** argv) {
     for (const char* name : {"--preset", "--study", "--out", "--no-plot", "--threads", "--quiet"}) cli.remove(name);
     long n = 400;
     double nu = 0.82, H = 20, theta0 = 12, theta_mu = 21, mu_f = 0.4, relax = 1.5, flow_time = 40;
-    int sweeps = 100, reps = 5;
+    int sweeps = 100, reps = 5, anderson = 0, anderson_period = 4;
     cli.add_count("--N", n, 2, "grains of the sheared cell");
     cli.add_range("--nu", nu, 0.0, 0.9, "packing fraction of the sheared cell", "dimensionless", true, true);
     cli.add_range("--H", H, 2.0, 1000.0, "incline pile height", "mean diameters", true, true);
@@ -161,6 +166,8 @@ int main(int argc, char** argv) {
                   "sqrt(length/g)", true, false);
     cli.add_count("--sweeps", sweeps, 1, "sweeps per timed solve");
     cli.add_count("--reps", reps, 1, "timed solves per case (the best is reported)");
+    app::add_anderson_options(cli, anderson, anderson_period);
+    cli.set_help("--anderson", "Anderson mixing depth of the incline flow's NLGS (the timed sweeps have none), 0 = off");
     cli.parse();
     const Material mat;
     const auto seed = static_cast<std::uint64_t>(common.seed);
@@ -179,7 +186,7 @@ int main(int argc, char** argv) {
       while (shear.strain() < 1.0) shear.step();
       print("shear", mu, shear.grains().size(), time_sweeps(shear.contacts(), shear.grains(), mu, relax, sweeps, reps));
 
-      Incline incline = flowing_incline({H, relax, flow_time, mat, seed}, mu, mu > 0 ? theta_mu : theta0);
+      Incline incline = flowing_incline({H, relax, flow_time, anderson, anderson_period, mat, seed}, mu, mu > 0 ? theta_mu : theta0);
       print("incline", mu, incline.grains().size(),
             time_sweeps(incline.contacts(), incline.grains(), mu, relax, sweeps, reps));
     }

@@ -22,7 +22,7 @@ done
 "$build/shear_bench" --preset paper --mu 0 --strain 3 --avg-from 1 --threads 1 --relax 1 --out "$top/bench/results"
 "$build/shear_bench" --preset paper --mu 0.4 --strain 2 --avg-from 1 --threads 1 --relax 1 --out "$top/bench/results"
 # The packing generator alone (the set-up of every shear point).
-"$build/packing_bench" --Ns 2500,10000 --nu 0.8 > "$top/bench/results/packing_bench.txt"
+"$build/packing_bench" --Ns 2500,10000,100000 --nu 0.8 > "$top/bench/results/packing_bench.txt"
 # The sweep alone in both scenes: quick sizes, then the paper's pile (H = 50 <D>) beside a cell with as many contacts.
 {
   "$build/kernel_bench"
@@ -31,6 +31,12 @@ done
 # Solver work-precision on real steps (tolerance x over-relaxation).
 "$build/nlgs_bench" --nu 0.8 --mu 0 --states 10 > "$top/bench/results/nlgs_relax_mu0.txt"
 "$build/nlgs_bench" --nu 0.78 --mu 0.4 --states 6 > "$top/bench/results/nlgs_relax_mu0.4.txt"
+# Anderson mixing (depth 3, every 4 sweeps) against none, N = 2500: an easy, a dense and a frictional case.
+for c in "0.8 0" "0.83 0" "0.8 0.4"; do
+  set -- $c
+  "$build/nlgs_bench" --N 2500 --nu "$1" --mu "$2" --states 6 --relaxes 1.5 --anderson 3 \
+    > "$top/bench/results/nlgs_anderson_nu$(printf %.2f "$1")_mu$2.txt"
+done
 cat "$res.cpu" >> "$res"; rm -f "$res.cpu"
 echo "bench: results in $res"
 cat "$res"

@@ -79,7 +79,8 @@ if(CDRHEO_BASH AND TARGET fig06_scaledlevspacking)
       "unknown_figure|unknown_figure.toml|unknown_figure[.]toml:4: unknown key 'figures[.]fig6' [(]did you mean 'figures[.]fig06'[?][)]"
       "figure_friction|figure_friction.toml|figure_friction[.]toml:4: figures[.]fig13 names mu = 0[.]3, which no [[][[]friction[]][]] entry has"
       "replicas_zero|replicas_zero.toml|replicas_zero[.]toml:3: density_sweep[.]replicas must be >= 1, got 0"
-      "max_strain_short|max_strain_short.toml|max_strain_short[.]toml: density_sweep[.]max_strain [(]3[)] must be at least density_sweep[.]strain [(]4[)]")
+      "max_strain_short|max_strain_short.toml|max_strain_short[.]toml: density_sweep[.]max_strain [(]3[)] must be at least density_sweep[.]strain [(]4[)]"
+      "anderson_deep|anderson_deep.toml|anderson_deep[.]toml: shear: Anderson mixing depth 70 is outside 0[.][.]50")
   foreach(case IN LISTS CDRHEO_BAD_STUDIES)
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <optional>
 
+#include "contact/anderson.hpp"
 #include "contact/contact_velocity.hpp"
 
 namespace cdrheo {
@@ -153,6 +155,82 @@ void intra_sweep_waits(const ContactSet& c, std::size_t n_grains, const std::vec
   }
 }
 
+// Anderson mixing of the impulses between sweeps (SolverParams::anderson):
+// one sweep is the map G, the impulses (P_n, then P_t) its argument. The
+// mixed impulses are projected back onto the Coulomb cone and the grains'
+// velocities moved by the change, so the next sweep starts from a
+// consistent state. A sweep whose residual grew after a mix restarts the
+// history. Serial (thread 0, between barriers): the same bits on any
+// number of threads.
+class ImpulseMixing {
+ public:
+  ImpulseMixing(const SolverParams& p, const ContactSet& c, SolverWorkspace& ws)
+      : ws_(ws), mu_(p.mu), period_(p.anderson_period) {
+    if (ws_.mixer.depth() != p.anderson) ws_.mixer = AndersonMixer(p.anderson);
+    ws_.mixer.clear();
+    gather(c, ws_.x_prev);
+  }
+  void restart() { ws_.mixer.clear(); }
+
+  void after_sweep(ContactSet& c, Grains& g, int sweep, double residual) {
+    if (mixed_last_ && residual > last_residual_) ws_.mixer.clear();
+    last_residual_ = residual;
+    mixed_last_ = sweep % period_ == 0;
+    if (!mixed_last_) return;
+    auto &x = ws_.x, &x_prev = ws_.x_prev, &f = ws_.f;
+    gather(c, x);
+    f.resize(x.size());
+    for (std::size_t k = 0; k < x.size(); ++k) f[k] = x[k] - x_prev[k];
+    x_prev = x;
+    ws_.mixer.push(x_prev, f, true);
+    move_to(c, g);
+  }
+
+ private:
+  void gather(const ContactSet& c, std::vector<double>& x) const {
+    const std::size_t n = c.size();
+    x.resize(mu_ > 0 ? 2 * n : n);
+    std::copy(c.pn.begin(), c.pn.end(), x.begin());
+    if (mu_ > 0) std::copy(c.pt.begin(), c.pt.end(), x.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+
+  // Projects the mixed impulses x_prev onto the cone and applies their
+  // change to the contacts and the velocities.
+  void move_to(ContactSet& c, Grains& g) {
+    const std::size_t n = c.size();
+    auto& x = ws_.x_prev;
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto a = c.i[k], b = c.j[k];
+      const double nx = c.nx[k], ny = c.ny[k];
+      const double pn = std::max(0.0, x[k]);
+      x[k] = pn;
+      const double dpn = pn - c.pn[k];
+      c.pn[k] = pn;
+      double px = dpn * nx, py = dpn * ny;
+      if (mu_ > 0) {
+        const double pt = std::clamp(x[n + k], -mu_ * pn, mu_ * pn);
+        x[n + k] = pt;
+        const double dpt = pt - c.pt[k];
+        c.pt[k] = pt;
+        px -= dpt * ny;
+        py += dpt * nx;
+        g.w[a] -= g.r[a] * dpt * g.inv_I[a];
+        g.w[b] -= g.r[b] * dpt * g.inv_I[b];
+      }
+      g.vx[a] -= px * g.inv_m[a];
+      g.vy[a] -= py * g.inv_m[a];
+      g.vx[b] += px * g.inv_m[b];
+      g.vy[b] += py * g.inv_m[b];
+    }
+  }
+
+  SolverWorkspace& ws_;
+  double mu_;
+  int period_;
+  double last_residual_ = 0.0;
+  bool mixed_last_ = false;
+};
+
 // Sweeps [first, last]; the classes of the schedule in their fixed order,
 // those of one phase on several threads. Inside a sweep a class waits only
 // for the classes it depends on; the sweep ends on one barrier, after which
@@ -160,7 +238,7 @@ void intra_sweep_waits(const ContactSet& c, std::size_t n_grains, const std::vec
 // same stopping decision, whatever their number.
 template <bool Friction>
 SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& p, double om, int first_sweep,
-                                  int last_sweep, WorkerPool* pool) {
+                                  int last_sweep, WorkerPool* pool, ImpulseMixing* mixing) {
   const Sweeper<Friction> sw(c, g, p.mu, om);
   std::vector<std::size_t> bounds = c.class_begin, phases = c.phase_begin;
   if (bounds.empty()) {
@@ -201,6 +279,10 @@ SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& 
         res.converged = done;
       }
       if (done) break;
+      if (mixing) {
+        if (tid == 0) mixing->after_sweep(c, g, sweep, res.residual);
+        if (pool) pool->barrier();
+      }
     }
   };
   if (pool) pool->run(job);
@@ -209,22 +291,28 @@ SolveResult sweep_until_converged(ContactSet& c, Grains& g, const SolverParams& 
 }
 
 template <bool Friction>
-SolveResult solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* pool) {
-  if (p.relax == 1.0) return sweep_until_converged<Friction>(c, g, p, 1.0, 1, p.max_sweeps, pool);
+SolveResult solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* pool, SolverWorkspace* ws) {
+  std::optional<SolverWorkspace> own;
+  if (p.anderson > 0 && !ws) ws = &own.emplace();
+  std::optional<ImpulseMixing> mix;
+  if (p.anderson > 0) mix.emplace(p, c, *ws);
+  ImpulseMixing* m = mix ? &*mix : nullptr;
+  if (p.relax == 1.0) return sweep_until_converged<Friction>(c, g, p, 1.0, 1, p.max_sweeps, pool, m);
   // Over-relaxation speeds up the usual step but can cycle on a hard one
   // (seen with friction): after a quarter of the cap, finish with plain
   // Gauss-Seidel from where it got to. Deterministic either way.
   const int relaxed = std::max(1, p.max_sweeps / 4);
-  SolveResult r = sweep_until_converged<Friction>(c, g, p, p.relax, 1, relaxed, pool);
+  SolveResult r = sweep_until_converged<Friction>(c, g, p, p.relax, 1, relaxed, pool, m);
   if (r.converged || relaxed >= p.max_sweeps) return r;
-  return sweep_until_converged<Friction>(c, g, p, 1.0, relaxed + 1, p.max_sweeps, pool);
+  if (m) m->restart();  // another map: the old differences do not describe it
+  return sweep_until_converged<Friction>(c, g, p, 1.0, relaxed + 1, p.max_sweeps, pool, m);
 }
 
 }  // namespace
 
-SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* pool) {
+SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* pool, SolverWorkspace* ws) {
   if (c.size() == 0) return {};
-  return p.mu > 0 ? solve<true>(c, g, p, pool) : solve<false>(c, g, p, pool);
+  return p.mu > 0 ? solve<true>(c, g, p, pool, ws) : solve<false>(c, g, p, pool, ws);
 }
 
 }  // namespace cdrheo

@@ -13,6 +13,9 @@
 // sum |dP| <= tol * sum |P| over one sweep, and it reports the sweeps used and
 // whether it hit the cap. mu = 0 is a separate instantiation with no
 // tangential impulse and no rotation.
+#include <vector>
+
+#include "contact/anderson.hpp"
 #include "contact/contact_set.hpp"
 #include "core/grains.hpp"
 #include "core/worker_pool.hpp"
@@ -24,12 +27,22 @@ struct SolverParams {
   int max_sweeps = 2000;
   double mu = 0.0;       // Coulomb friction coefficient
   double relax = 1.0;    // over-relaxation of the local update (1 = plain Gauss-Seidel)
+  int anderson = 0;      // depth of Anderson mixing of the impulses between sweeps (0 = off)
+  int anderson_period = 1;  // mix after every this many sweeps (the history grows every sweep)
 };
 
 struct SolveResult {
   int sweeps = 0;
   bool converged = true;
   double residual = 0.0;  // sum|dP| / sum|P| of the last sweep
+};
+
+// What the Anderson mixing keeps between solves, so that a step neither
+// allocates nor page-faults its buffers anew (the history itself is
+// cleared at the start of every solve).
+struct SolverWorkspace {
+  AndersonMixer mixer;
+  std::vector<double> x_prev, x, f;
 };
 
 // Sets 1/W_nn (and 1/W_tt when friction is on) from the grains' masses.
@@ -41,7 +54,9 @@ void apply_impulses(const ContactSet& c, Grains& g, bool friction);
 // Runs sweeps until converged or the cap; velocities and impulses updated in
 // place. With a pool and a stripe schedule in `c` (contact/stripes.hpp) the
 // classes of each phase are swept by several threads; the result is the
-// same bit for bit for any number of threads.
-SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* pool = nullptr);
+// same bit for bit for any number of threads. With p.anderson > 0 the
+// workspace (one of the call's own when none is given) holds the mixing.
+SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* pool = nullptr,
+                       SolverWorkspace* ws = nullptr);
 
 }  // namespace cdrheo

@@ -8,7 +8,8 @@
 
 namespace cdrheo {
 
-void check_solver_params(double mu, double tol, int max_sweeps, double relax, double skin) {
+void check_solver_params(double mu, double tol, int max_sweeps, double relax, double skin, int anderson,
+                         int anderson_period) {
   if (!(mu >= 0) || !std::isfinite(mu)) throw Error("friction coefficient mu must be >= 0");
   if (!(tol > 0)) throw Error("solver tolerance must be positive");
   if (max_sweeps < 1) throw Error("sweep cap must be at least 1");
@@ -18,6 +19,8 @@ void check_solver_params(double mu, double tol, int max_sweeps, double relax, do
     throw Error(s.str());
   }
   if (!(skin > 0) || !std::isfinite(skin)) throw Error("Verlet skin must be positive");
+  if (anderson < 0 || anderson > 50) throw Error("Anderson mixing depth " + std::to_string(anderson) + " is outside 0..50");
+  if (anderson_period < 1) throw Error("Anderson mixing period must be at least 1 sweep");
 }
 
 }  // namespace cdrheo

@@ -46,7 +46,8 @@ struct StepReport {
 
 // The parameters every scene gives the solver and the Verlet list; throws
 // cdrheo::Error naming the first bad one.
-void check_solver_params(double mu, double tol, int max_sweeps, double relax, double skin);
+void check_solver_params(double mu, double tol, int max_sweeps, double relax, double skin, int anderson,
+                         int anderson_period);
 
 template <class Scene, class Report = StepReport>
 class ContactDynamicsStep {
@@ -77,8 +78,8 @@ class ContactDynamicsStep {
   std::int64_t steps() const { return steps_; }
 
  protected:
-  // p: the scene's parameters, with the fields mu, tol, max_sweeps, relax and
-  // skin (checked by the scene). threads > 1: the solver sweeps on a pool.
+  // p: the scene's parameters, with the fields mu, tol, max_sweeps, relax,
+  // anderson, anderson_period and skin (checked by the scene). threads > 1: the solver sweeps on a pool.
   template <class Params>
   ContactDynamicsStep(const Params& p, Grains grains, unsigned threads = 1)
       : g_(std::move(grains)), verlet_(p.skin) {
@@ -86,6 +87,8 @@ class ContactDynamicsStep {
     solver_.max_sweeps = p.max_sweeps;
     solver_.mu = p.mu;
     solver_.relax = p.relax;
+    solver_.anderson = p.anderson;
+    solver_.anderson_period = p.anderson_period;
     if (threads > 1) pool_ = std::make_shared<WorkerPool>(threads);
   }
 
@@ -97,6 +100,7 @@ class ContactDynamicsStep {
   VerletList verlet_;
   ContactSet c_;
   SolverParams solver_;
+  SolverWorkspace workspace_;
   std::int64_t steps_ = 0;
   Report last_;
 
@@ -112,7 +116,7 @@ class ContactDynamicsStep {
   }
 
   void solve() {
-    const SolveResult r = nlgs_solve(c_, g_, solver_, pool_.get());
+    const SolveResult r = nlgs_solve(c_, g_, solver_, pool_.get(), &workspace_);
     last_.sweeps = r.sweeps;
     last_.converged = r.converged;
     last_.residual = r.residual;

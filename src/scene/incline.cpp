@@ -16,7 +16,7 @@ void check_incline_params(const InclineParams& p) {
   if (!(p.theta_deg > -90 && p.theta_deg < 90)) throw Error("incline angle " + fmt(p.theta_deg) + " deg is outside (-90, 90)");
   if (!(p.g > 0) || !std::isfinite(p.g)) throw Error("gravity g must be positive and finite");
   if (!(p.dt > 0) || !std::isfinite(p.dt)) throw Error("time step dt must be positive and finite");
-  check_solver_params(p.mu, p.tol, p.max_sweeps, p.relax, p.skin);
+  check_solver_params(p.mu, p.tol, p.max_sweeps, p.relax, p.skin, p.anderson, p.anderson_period);
 }
 
 namespace {

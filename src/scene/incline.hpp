@@ -41,6 +41,8 @@ struct InclineParams {
   double tol = 1e-4;       // NLGS relative tolerance
   int max_sweeps = 2000;
   double relax = 1.0;      // NLGS over-relaxation (1 = plain Gauss-Seidel)
+  int anderson = 0;        // Anderson mixing depth of the NLGS impulses (0 = off; contact/nlgs.hpp)
+  int anderson_period = 4; // sweeps between mixes
   double skin = 0.14;      // Verlet skin, length (0.1 <D>)
   int contact_order = 1;   // solver order: 1 top down, -1 bottom up, 0 pair keys
 };

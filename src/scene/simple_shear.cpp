@@ -17,7 +17,7 @@ void check_shear_params(const ShearParams& p) {
     throw Error("gamma_dot = " + std::to_string(p.gamma_dot) +
                 " is outside [1e-100, 1e100]: stresses scale as gamma_dot^2 and would overflow or underflow");
   if (!(p.dstrain > 0) || !std::isfinite(p.dstrain)) throw Error("strain step dt*gamma_dot must be positive");
-  check_solver_params(p.mu, p.tol, p.max_sweeps, p.relax, p.skin);
+  check_solver_params(p.mu, p.tol, p.max_sweeps, p.relax, p.skin, p.anderson, p.anderson_period);
 }
 
 namespace {

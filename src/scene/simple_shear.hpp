@@ -34,6 +34,8 @@ struct ShearParams {
   double tol = 1e-4;         // NLGS relative tolerance
   int max_sweeps = 2000;
   double relax = 1.5;        // NLGS over-relaxation (bench/nlgs_bench: 2.7x fewer sweeps, 4x smaller error than 1.0)
+  int anderson = 0;          // Anderson mixing depth of the NLGS impulses (0 = off; contact/nlgs.hpp)
+  int anderson_period = 4;   // sweeps between mixes
   double skin = 0.14;        // Verlet skin, length units (0.1 <D>)
   unsigned threads = 1;      // NLGS threads; results are the same for any number
 };

@@ -46,6 +46,8 @@ void incline_params_fields(A&& a, P& pt) {
   a.field("tol", pt.incline.tol);
   a.field("max_sweeps", pt.incline.max_sweeps);
   a.field("relax", pt.incline.relax);
+  a.field("anderson", pt.incline.anderson);
+  a.field("anderson_period", pt.incline.anderson_period);
   a.field("skin", pt.incline.skin);
   a.field("Lx_D", pt.pile.Lx_D);
   a.field("H_D", pt.pile.H_D);

@@ -25,6 +25,8 @@ void shear_params_fields(A&& a, P& pt) {
   a.field("max_sweeps", pt.shear.max_sweeps);
   a.field("skin", pt.shear.skin);
   a.field("relax", pt.shear.relax);
+  a.field("anderson", pt.shear.anderson);
+  a.field("anderson_period", pt.shear.anderson_period);
   a.field("strain", pt.strain);
   a.field("avg_from", pt.avg_from);
   a.field("transient_relaxations", pt.transient_relaxations);

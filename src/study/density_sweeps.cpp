@@ -8,6 +8,7 @@
 #include "study/cache_option.hpp"
 #include "study/replicas_option.hpp"
 #include "study/presets.hpp"
+#include "study/solver_options.hpp"
 #include "base/error.hpp"
 
 namespace cdrheo::app {
@@ -20,6 +21,7 @@ void add_sweep_options(Cli& cli, SweepSettings& s) {
   cli.add_positive("--tol", s.base.shear.tol, "NLGS relative tolerance", "dimensionless");
   cli.add_count("--max-sweeps", s.base.shear.max_sweeps, 1, "NLGS sweep cap per step");
   cli.add_range("--relax", s.base.shear.relax, 0.0, 2.0, "NLGS over-relaxation factor", "dimensionless", true, true);
+  add_anderson_options(cli, s.base.shear.anderson, s.base.shear.anderson_period);
   add_replicas_option(cli, s.replicas);
   add_cache_option(cli, s.cache_dir);
   on_study(cli, [&s, figure = figure_key(cli.program())](const Study& st) { apply_sweep_preset(st, s, figure); });

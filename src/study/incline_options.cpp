@@ -1,6 +1,7 @@
 #include "study/incline_options.hpp"
 
 #include "study/presets.hpp"
+#include "study/solver_options.hpp"
 
 #include <cstdio>
 
@@ -21,6 +22,7 @@ void add_incline_options(Cli& cli, InclinePoint& pt) {
   cli.add_positive("--tol", pt.incline.tol, "NLGS relative tolerance on the impulses", "dimensionless");
   cli.add_count("--max-sweeps", pt.incline.max_sweeps, 1, "NLGS sweep cap per step");
   cli.add_range("--relax", pt.incline.relax, 0.0, 2.0, "NLGS over-relaxation factor", "dimensionless", true, true);
+  add_anderson_options(cli, pt.incline.anderson, pt.incline.anderson_period);
   cli.add_positive("--skin", pt.incline.skin, "Verlet skin", "length, <R> = 0.7");
   cli.add_positive("--t-max", pt.t_max, "give up on a steady flow this long after the tilt", "sqrt(length/g)");
   cli.add_nonneg("--t-min", pt.t_min, "no steady/stopped verdict before this time after the tilt", "sqrt(length/g)");

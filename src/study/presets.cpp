@@ -23,6 +23,8 @@ void apply_shear_numerics(const Study& s, ShearParams& shear) {
   shear.dstrain = s.shear.dstrain;
   shear.tol = s.shear.tol;
   shear.relax = s.shear.relax;
+  shear.anderson = s.shear.anderson;
+  shear.anderson_period = s.shear.anderson_period;
   shear.max_sweeps = s.shear.max_sweeps;
   shear.skin = s.shear.skin;
 }

@@ -1,6 +1,7 @@
 #include "study/shear_options.hpp"
 
 #include "study/presets.hpp"
+#include "study/solver_options.hpp"
 
 #include "base/error.hpp"
 
@@ -15,6 +16,7 @@ void add_shear_options(Cli& cli, ShearPoint& pt) {
   cli.add_positive("--tol", pt.shear.tol, "NLGS relative tolerance on the impulses", "dimensionless");
   cli.add_count("--max-sweeps", pt.shear.max_sweeps, 1, "NLGS sweep cap per step");
   cli.add_range("--relax", pt.shear.relax, 0.0, 2.0, "NLGS over-relaxation factor", "dimensionless", true, true);
+  add_anderson_options(cli, pt.shear.anderson, pt.shear.anderson_period);
   cli.add_positive("--skin", pt.shear.skin, "Verlet skin", "length, <R> = 0.7");
   cli.add_positive("--strain", pt.strain, "total shear strain", "strain");
   cli.add_nonneg("--avg-from", pt.avg_from, "start of the steady-state window", "strain");

@@ -308,6 +308,11 @@ void check_whole(const Study& s, const std::set<std::string>& set) {
         throw Error(f.at + ": figures." + f.figure + " names mu = " + fmt("%g", mu) +
                     ", which no [[friction]] entry has");
   try {
+    check_shear_params(s.shear);
+  } catch (const Error& e) {
+    throw Error(s.file + ": shear: " + e.what());
+  }
+  try {
     InclinePoint p = s.incline;
     check_incline_point(p);
     p.t_avg = s.angle.t_avg;

@@ -34,6 +34,8 @@ void study_keys(Bind& b, Study& s) {
   b.real("shear", "dstrain", s.shear.dstrain, positive, "time step as a strain increment dt * gamma_dot");
   b.real("shear", "tol", s.shear.tol, positive, "NLGS relative tolerance");
   b.real("shear", "relax", s.shear.relax, relax, "NLGS over-relaxation");
+  b.count("shear", "anderson", s.shear.anderson, 0, "Anderson mixing depth of the NLGS impulses (0: off)");
+  b.count("shear", "anderson_period", s.shear.anderson_period, 1, "NLGS sweeps between Anderson mixes");
   b.count("shear", "max_sweeps", s.shear.max_sweeps, 1, "NLGS sweep cap per step");
   b.real("shear", "skin", s.shear.skin, positive, "Verlet skin (length)");
 
@@ -71,6 +73,8 @@ void study_keys(Bind& b, Study& s) {
   b.real("incline", "dt", q.incline.dt, positive, "time step of the flow (sqrt(length/g))");
   b.real("incline", "tol", q.incline.tol, positive, "NLGS relative tolerance");
   b.real("incline", "relax", q.incline.relax, relax, "NLGS over-relaxation");
+  b.count("incline", "anderson", q.incline.anderson, 0, "Anderson mixing depth of the NLGS impulses (0: off)");
+  b.count("incline", "anderson_period", q.incline.anderson_period, 1, "NLGS sweeps between Anderson mixes");
   b.count("incline", "max_sweeps", q.incline.max_sweeps, 1, "NLGS sweep cap per step");
   b.real("incline", "skin", q.incline.skin, positive, "Verlet skin (length)");
   b.real("incline", "t_max", q.t_max, positive, "give up on a steady flow this long after the tilt");

@@ -63,7 +63,8 @@ TEST_P(InclineCli, OutOfRangeOptionsAreOneLineErrors) {
       {"--accel-tol 1.5", "--accel-tol"}, {"--sample-every 0", "--sample-every"}, {"--max-sweeps 1.5", "--max-sweeps"},
       {"--slab 0", "--slab"},             {"--fill 0.95", "--fill"},       {"--t-avg inf", "--t-avg"},
       {"--bulk-margin -1", "--bulk-margin"}, {"--ke-rest 0", "--ke-rest"}, {"--settle-dt 0", "--settle-dt"},
-      {"--settle-tol -1e-4", "--settle-tol"}, {"--settle-tol nan", "--settle-tol"}};
+      {"--settle-tol -1e-4", "--settle-tol"}, {"--settle-tol nan", "--settle-tol"},
+      {"--anderson -1", "--anderson"},    {"--anderson 51", "--anderson"}, {"--anderson-period 0", "--anderson-period"}};
   for (const auto& c : cases) {
     const DriverRun r = run_driver(GetParam(), kSmall + " " + c[0]);
     EXPECT_EQ(r.rc, 2) << c[0] << ": " << r.err;
