@@ -1,12 +1,11 @@
 // Anderson mixing (contact/anderson.hpp) and the NLGS that uses it: on a
 // linear contraction it finds the fixed point in a few steps where the
 // plain iteration needs hundreds; in the contact solver it converges to the
-// impulses plain NLGS converges to, in fewer sweeps on a dense step, and
-// gives the same bits for 1, 2 and 4 threads.
+// impulses plain NLGS converges to, in fewer sweeps on a dense step (its
+// thread determinism is tested with the parallel solver's).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include "contact/anderson.hpp"
@@ -54,22 +53,6 @@ int iterations_to(const LinearMap& m, int depth, double tol) {
     if (m.residual(x) < tol) return it;
   }
   return -1;
-}
-
-std::uint64_t hash_state(const SimpleShear& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&](const std::vector<double>& v) {
-    for (double x : v) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &x, sizeof bits);
-      h = (h ^ bits) * 1099511628211ULL;
-    }
-  };
-  const Grains& g = s.grains();
-  for (const auto* v : {&g.x, &g.y, &g.vx, &g.vy, &g.w}) mix(*v);
-  mix(s.contacts().pn);
-  mix(s.contacts().pt);
-  return h;
 }
 
 }  // namespace
@@ -143,19 +126,3 @@ TEST_P(MixedSolve, SameImpulsesInFewerSweeps) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Frictions, MixedSolve, testing::Values(0.0, 0.4));
-
-TEST(Anderson, MixedSolveIsBitIdenticalFor1And2And4Threads) {
-  Packing pk = make_packing(900, 0.8, Material{}, 11);
-  std::vector<std::uint64_t> hashes;
-  for (unsigned threads : {1u, 2u, 4u}) {
-    ShearParams p;
-    p.mu = 0.4;
-    p.threads = threads;
-    p.anderson = 5;
-    SimpleShear s(p, pk.grains, pk.cell);
-    for (int k = 0; k < 30; ++k) s.step();
-    hashes.push_back(hash_state(s));
-  }
-  EXPECT_EQ(hashes[0], hashes[1]);
-  EXPECT_EQ(hashes[0], hashes[2]);
-}

@@ -1,6 +1,6 @@
 // The striped parallel NLGS: the classes of one phase share no grain, and a
 // run gives bit-identical states for 1, 2 and 4 threads (Box2D-style
-// determinism test), with and without friction.
+// determinism test), with and without friction, and with Anderson mixing.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -80,3 +80,20 @@ TEST_P(ThreadCounts, BitIdenticalFor1And2And4Threads) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Friction, ThreadCounts, testing::Values(0.0, 0.4));
+
+// Anderson mixing runs on one thread between barriers: still the same bits.
+TEST(ParallelSolver, AndersonMixedSolveIsBitIdenticalFor1And2And4Threads) {
+  Packing pk = make_packing(900, 0.8, Material{}, 11);
+  std::vector<std::uint64_t> hashes;
+  for (unsigned threads : {1u, 2u, 4u}) {
+    ShearParams p;
+    p.mu = 0.4;
+    p.threads = threads;
+    p.anderson = 5;
+    SimpleShear s(p, pk.grains, pk.cell);
+    for (int k = 0; k < 30; ++k) s.step();
+    hashes.push_back(hash_state(s));
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+  EXPECT_EQ(hashes[0], hashes[2]);
+}
