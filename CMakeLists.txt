@@ -77,6 +77,7 @@ foreach(line IN LISTS CDRHEO_LAYER_LINES)
 endforeach()
 # What the layers need from outside, where they need it.
 target_link_libraries(cdrheo_core PUBLIC Threads::Threads)
+target_link_libraries(cdrheo_contact PRIVATE Eigen3::Eigen)
 target_link_libraries(cdrheo_measure PRIVATE Eigen3::Eigen GSL::gsl)
 target_link_libraries(cdrheo_theory PRIVATE GSL::gsl)
 target_include_directories(cdrheo_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

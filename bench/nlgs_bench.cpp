@@ -50,7 +50,11 @@ int main(int argc, char** argv) {
     std::vector<int> depths{0};
     if (pt.shear.anderson > 0) depths.push_back(pt.shear.anderson);
     Packing pk = make_packing(pt.n, pt.nu, pt.material, common.seed);
-    SimpleShear sim(pt.shear, pk.grains, pk.cell);
+    // The flow that supplies the states, and the reference solves, use plain
+    // NLGS: the states must not depend on the methods compared.
+    ShearParams plain = pt.shear;
+    plain.anderson = 0;
+    SimpleShear sim(plain, pk.grains, pk.cell);
     while (sim.strain() < pt.strain) sim.step();  // to steady state
     const double tols[] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
     struct Acc { double sweeps = 0, seconds = 0, err = 0, overlap = 0; };
@@ -59,7 +63,7 @@ int main(int argc, char** argv) {
     for (long s = 0; s < states; ++s) {
       for (int k = 0; k < 50; ++k) sim.step();  // decorrelate states
       const ShearState st = sim.save_state();
-      ShearParams rp = pt.shear;
+      ShearParams rp = plain;
       rp.tol = 1e-10;
       rp.max_sweeps = 1000000;
       SimpleShear ref(rp, sim.grains(), sim.cell());

@@ -4,7 +4,8 @@
 // f_k = g_k - x_k, the mixed iterate is
 //   x_{k+1} = g_k - dG gamma,   gamma = argmin |f_k - dF gamma|_2,
 // a least-squares problem in m unknowns (normal equations with a small
-// ridge). Serial, in a fixed order: the same inputs give the same bits.
+// ridge, solved by Eigen's LDLT). Serial, in a fixed order: the same inputs
+// give the same bits.
 #include <vector>
 
 namespace cdrheo {

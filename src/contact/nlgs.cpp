@@ -22,25 +22,25 @@ void prepare_delassus(ContactSet& c, const Grains& g, bool friction) {
   }
 }
 
-void apply_impulses(const ContactSet& c, Grains& g, bool friction) {
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const auto a = c.i[k], b = c.j[k];
-    const double nx = c.nx[k], ny = c.ny[k];
-    double px = c.pn[k] * nx, py = c.pn[k] * ny;
-    if (friction) {
-      px -= c.pt[k] * ny;  // t = (-ny, nx)
-      py += c.pt[k] * nx;
-      g.w[a] -= g.r[a] * c.pt[k] * g.inv_I[a];
-      g.w[b] -= g.r[b] * c.pt[k] * g.inv_I[b];
-    }
-    g.vx[a] -= px * g.inv_m[a];
-    g.vy[a] -= py * g.inv_m[a];
-    g.vx[b] += px * g.inv_m[b];
-    g.vy[b] += py * g.inv_m[b];
-  }
-}
-
 namespace {
+
+// The impulse (pn, pt) of the contact a -> b with normal n on both grains:
+// b receives +P, a receives -P, both spins -r pt / I. (The NLGS inner loop
+// does the same on raw pointers.)
+inline void apply_impulse(Grains& g, std::uint32_t a, std::uint32_t b, double nx, double ny, double pn, double pt,
+                          bool friction) {
+  double px = pn * nx, py = pn * ny;
+  if (friction) {
+    px -= pt * ny;  // t = (-ny, nx)
+    py += pt * nx;
+    g.w[a] -= g.r[a] * pt * g.inv_I[a];
+    g.w[b] -= g.r[b] * pt * g.inv_I[b];
+  }
+  g.vx[a] -= px * g.inv_m[a];
+  g.vy[a] -= py * g.inv_m[a];
+  g.vx[b] += px * g.inv_m[b];
+  g.vy[b] += py * g.inv_m[b];
+}
 
 // One Gauss-Seidel pass over contacts [begin, end) with the exact local
 // solution; returns sum |dP| and sum |P| of the pass.
@@ -181,7 +181,7 @@ class ImpulseMixing {
     gather(c, x);
     f.resize(x.size());
     for (std::size_t k = 0; k < x.size(); ++k) f[k] = x[k] - x_prev[k];
-    x_prev = x;
+    std::swap(x, x_prev);  // x_prev: this sweep's impulses, mixed in place below
     ws_.mixer.push(x_prev, f, true);
     move_to(c, g);
   }
@@ -199,28 +199,20 @@ class ImpulseMixing {
   void move_to(ContactSet& c, Grains& g) {
     const std::size_t n = c.size();
     auto& x = ws_.x_prev;
+    const bool friction = mu_ > 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const auto a = c.i[k], b = c.j[k];
-      const double nx = c.nx[k], ny = c.ny[k];
       const double pn = std::max(0.0, x[k]);
       x[k] = pn;
       const double dpn = pn - c.pn[k];
       c.pn[k] = pn;
-      double px = dpn * nx, py = dpn * ny;
-      if (mu_ > 0) {
+      double dpt = 0.0;
+      if (friction) {
         const double pt = std::clamp(x[n + k], -mu_ * pn, mu_ * pn);
         x[n + k] = pt;
-        const double dpt = pt - c.pt[k];
+        dpt = pt - c.pt[k];
         c.pt[k] = pt;
-        px -= dpt * ny;
-        py += dpt * nx;
-        g.w[a] -= g.r[a] * dpt * g.inv_I[a];
-        g.w[b] -= g.r[b] * dpt * g.inv_I[b];
       }
-      g.vx[a] -= px * g.inv_m[a];
-      g.vy[a] -= py * g.inv_m[a];
-      g.vx[b] += px * g.inv_m[b];
-      g.vy[b] += py * g.inv_m[b];
+      apply_impulse(g, c.i[k], c.j[k], c.nx[k], c.ny[k], dpn, dpt, friction);
     }
   }
 
@@ -309,6 +301,11 @@ SolveResult solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* p
 }
 
 }  // namespace
+
+void apply_impulses(const ContactSet& c, Grains& g, bool friction) {
+  for (std::size_t k = 0; k < c.size(); ++k)
+    apply_impulse(g, c.i[k], c.j[k], c.nx[k], c.ny[k], c.pn[k], friction ? c.pt[k] : 0.0, friction);
+}
 
 SolveResult nlgs_solve(ContactSet& c, Grains& g, const SolverParams& p, WorkerPool* pool, SolverWorkspace* ws) {
   if (c.size() == 0) return {};

@@ -28,8 +28,11 @@ struct SolverParams {
   double mu = 0.0;       // Coulomb friction coefficient
   double relax = 1.0;    // over-relaxation of the local update (1 = plain Gauss-Seidel)
   int anderson = 0;      // depth of Anderson mixing of the impulses between sweeps (0 = off)
-  int anderson_period = 1;  // mix after every this many sweeps (the history grows every sweep)
+  int anderson_period = 4;  // sweeps between mixes (the history takes one entry per mix)
 };
+
+// The deepest Anderson history accepted (the least squares grow as depth^2).
+inline constexpr int kMaxAndersonDepth = 50;
 
 struct SolveResult {
   int sweeps = 0;

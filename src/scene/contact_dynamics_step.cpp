@@ -19,7 +19,9 @@ void check_solver_params(double mu, double tol, int max_sweeps, double relax, do
     throw Error(s.str());
   }
   if (!(skin > 0) || !std::isfinite(skin)) throw Error("Verlet skin must be positive");
-  if (anderson < 0 || anderson > 50) throw Error("Anderson mixing depth " + std::to_string(anderson) + " is outside 0..50");
+  if (anderson < 0 || anderson > kMaxAndersonDepth)
+    throw Error("Anderson mixing depth " + std::to_string(anderson) + " is outside 0.." +
+                std::to_string(kMaxAndersonDepth));
   if (anderson_period < 1) throw Error("Anderson mixing period must be at least 1 sweep");
 }
 

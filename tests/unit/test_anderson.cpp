@@ -16,8 +16,8 @@ using namespace cdrheo;
 
 namespace {
 
-// x <- M x + b with M = 0.97 R (R a rotation-like mixing of neighbours), so
-// the plain iteration contracts by only 3% per step.
+// x <- M x + b with M = 0.5 I + 0.47 S (S the cyclic shift): spectral radius
+// 0.97, so the plain iteration contracts by only 3% per step.
 struct LinearMap {
   int n = 6;
   std::vector<double> M, b;
