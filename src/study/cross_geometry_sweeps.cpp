@@ -50,10 +50,10 @@ std::string describe_inputs(const CrossGeometrySettings& s) {
   const InclinePoint& b = s.incline.base;
   std::snprintf(buf, sizeof buf,
                 "shear: N=%zu %s dstrain=%g tol=%g points=%s replicas=%d; incline: H=%g Lx=%g "
-                "dt=%g t_avg=%g t_max=%g bulk_margin=%g replicas=%d thetas",
+                "dt=%g anderson=%d/%d t_avg=%g t_max=%g bulk_margin=%g replicas=%d thetas",
                 s.shear.base.n, window_text(s.shear.base).c_str(), s.shear.base.shear.dstrain, s.shear.base.shear.tol,
                 point_counts_text(s.shear.frictions).c_str(),
-                s.shear.replicas, b.pile.H_D, b.pile.Lx_D, b.incline.dt, b.t_avg, b.t_max, b.bulk_margin_D,
+                s.shear.replicas, b.pile.H_D, b.pile.Lx_D, b.incline.dt, b.incline.anderson, b.incline.anderson_period, b.t_avg, b.t_max, b.bulk_margin_D,
                 s.incline.replicas);
   return buf + angles(s.incline.frictions);
 }

@@ -55,10 +55,10 @@ void finish_incline_options(const CommonOptions& common, InclinePoint& pt) {
 std::string describe_inputs(const InclinePoint& pt) {
   char buf[400];
   std::snprintf(buf, sizeof buf,
-                "theta=%g mu=%g H=%g Lx=%g dt=%g settle_dt=%g tol=%g relax=%g skin=%g t_avg=%g t_max=%g "
+                "theta=%g mu=%g H=%g Lx=%g dt=%g settle_dt=%g tol=%g relax=%g anderson=%d/%d skin=%g t_avg=%g t_max=%g "
                 "steady_tol=%g accel_tol=%g slab=%g bulk_margin=%g",
                 pt.incline.theta_deg, pt.incline.mu, pt.pile.H_D, pt.pile.Lx_D, pt.incline.dt, pt.settle_dt,
-                pt.incline.tol, pt.incline.relax, pt.incline.skin, pt.t_avg, pt.t_max, pt.steady_tol, pt.accel_tol,
+                pt.incline.tol, pt.incline.relax, pt.incline.anderson, pt.incline.anderson_period, pt.incline.skin, pt.t_avg, pt.t_max, pt.steady_tol, pt.accel_tol,
                 pt.slab_D, pt.bulk_margin_D);
   return buf;
 }
