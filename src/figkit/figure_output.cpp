@@ -134,7 +134,7 @@ void FigureOutput::golden_steady(const std::string& key, const measure::MeanErro
   constexpr double k = 4.0, inflation = 3.0;
   std::snprintf(why, sizeof why,
                 "steady mean of one run, %zu samples; tol = 4 x (3 x its within-run SE = %.3g): one quick run's "
-                "within-run SE is up to 1.8x too small (incline T/p; shear 1.4x at worst, make calibration)",
+                "within-run SE is up to 2.2x too small (incline gd/sqrtT; shear 1.4x at worst, make calibration)",
                 me.n, inflation * me.error);
   golden(key, me.mean, 0.0, k * inflation * me.error, why);
 }

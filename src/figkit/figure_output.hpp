@@ -43,10 +43,10 @@ class FigureOutput {
   // error of their mean (measure/replica_mean.hpp), which `make calibration`
   // measured against independent 3-replica means (bench/results/
   // calibration_quick.txt): 6 such errors are 4.2 SD of the difference of
-  // two independent means where the errors are honest, 2.5 SD at the worst
-  // point measured (ratio 1.71). One run: 4 x (3 x its within-run error:
+  // two independent means where the errors are honest, 3.4 SD at the worst
+  // point measured (ratio 1.25). One run: 4 x (3 x its within-run error:
   // batch means for shear, blocking for the incline bulk), the within-run
-  // errors of one quick run being up to 1.8x too small (the incline's T/p;
+  // errors of one quick run being up to 2.2x too small (the incline's gd/sqrt(T);
   // a shear run's 1.4x at the worst calibration point).
   void golden_steady(const std::string& key, const measure::MeanError& me, std::size_t replicas = 1);
 
