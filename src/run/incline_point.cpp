@@ -174,15 +174,28 @@ void judge_window(const InclinePoint& pt, const std::string& where, InclineResul
 
 }  // namespace
 
-InclineResult run_incline_point(const InclinePoint& pt, const std::string& label, bool quiet) {
+namespace {
+
+Incline deposit_or_restart(const InclinePoint& pt, const InclineStart* start, InclineResult& r) {
+  if (start) {
+    r.pile = start->pile;
+    return Incline(pt.incline, start->grains, PeriodicStrip(start->pile.Lx));
+  }
+  PileOptions po = pt.pile;
+  po.settle_dt = pt.settle_dt;
+  return make_settled_pile(po, pt.incline, pt.material, pt.seed, &r.pile);
+}
+
+}  // namespace
+
+InclineResult run_incline_point(const InclinePoint& pt, const std::string& label, bool quiet,
+                                const InclineStart* start) {
   check_incline_point(pt);
   InclineResult r;
   r.point = pt;
-  // ---- 1. deposition
+  // ---- 1. deposition (or the given start)
   const auto t_start = Clock::now();
-  PileOptions po = pt.pile;
-  po.settle_dt = pt.settle_dt;
-  Incline sim = make_settled_pile(po, pt.incline, pt.material, pt.seed, &r.pile);
+  Incline sim = deposit_or_restart(pt, start, r);
   r.deposition_seconds = seconds_since(t_start);
   const auto t_run = Clock::now();
   // ---- 2. tilt and wait for the plateau

@@ -119,10 +119,21 @@ struct InclineResult {
   double snapshot_time = 0;
 };
 
-// Runs the point. A flow that is not steady comes back with that status and
+// A configuration to tilt instead of a fresh deposition: the final grains of
+// another run on the same pile (a steady flow at a nearby angle, say), with
+// that run's pile description. The run draws no random numbers, so the
+// result is fixed by the start and the point's numerics.
+struct InclineStart {
+  Grains grains;   // mobile and fixed (inv_m = 0) grains, velocities included
+  PileInfo pile;   // of the deposition the grains came from
+};
+
+// Runs the point: from its own deposition, or tilting `start` to the
+// point's angle. A flow that is not steady comes back with that status and
 // no bulk values (profiles of the averaging window are not computed);
 // require_steady() turns it into an Error for drivers.
-InclineResult run_incline_point(const InclinePoint& pt, const std::string& label, bool quiet);
+InclineResult run_incline_point(const InclinePoint& pt, const std::string& label, bool quiet,
+                                const InclineStart* start = nullptr);
 void require_steady(const InclineResult& r);
 
 std::string summarize(const InclineResult& r);

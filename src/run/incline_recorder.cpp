@@ -12,6 +12,7 @@ InclineRecorder::InclineRecorder(Incline& sim, const InclinePoint& pt, InclineSe
       t0_(sim.time()),
       D_(pt.material.mean_diameter()),
       ke_unit_(4.0 * pt.material.mean_r2() * pt.incline.g * D_ * static_cast<double>(sim.n_mobile())),
+      steps0_(sim.steps()),
       series_every_(std::max<std::int64_t>(1, std::llround(pt.series_dt / pt.incline.dt))) {}
 
 bool InclineRecorder::advance() {
@@ -51,7 +52,7 @@ bool InclineRecorder::advance() {
 }
 
 void InclineRecorder::finish(InclineResult& r) const {
-  r.steps = sim_.steps() - r.pile.settle_steps;
+  r.steps = sim_.steps() - steps0_;
   r.capped_fraction = r.steps ? static_cast<double>(all_capped_) / r.steps : 0.0;
   r.max_overlap_over_D = worst_overlap_ / D_;
   r.max_step_over_skin = worst_step_;

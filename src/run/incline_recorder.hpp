@@ -35,6 +35,7 @@ class InclineRecorder {
   InclineSeries& S_;
   PlateauDetector det_;
   double t0_, D_, ke_unit_;
+  std::int64_t steps0_;  // the scene's step count at the tilt
   std::int64_t series_every_;
   bool averaging_ = false;
   // This row's steps, then the whole run's.

@@ -313,6 +313,41 @@ TEST(InclineStatus, StoppedAndAcceleratingAreReported) {
   EXPECT_TRUE(r.bulk.empty());
 }
 
+// A run started from another run's final state (continuation) takes that
+// state as it is: the same pile, the flow where the first run left it, and
+// steps and times counted from its own tilt. A run from rest counts only
+// the steps after its tilt too (not the deposition's).
+TEST(InclineStart, ContinuesFromTheGivenState) {
+  cdrheo::app::InclinePoint pt;
+  pt.pile.Lx_D = 6;
+  pt.pile.H_D = 6;
+  pt.incline.dt = 4e-3;
+  pt.incline.relax = 1.5;
+  pt.bulk_margin_D = 1;
+  pt.t_avg = 20;
+  pt.t_min = 5;
+  pt.incline.theta_deg = 40;
+  pt.t_max = 10;
+  const auto first = cdrheo::app::run_incline_point(pt, "test", true);
+  ASSERT_EQ(first.status, cdrheo::app::FlowStatus::accelerating) << first.message;
+  EXPECT_EQ(first.steps, std::llround(first.series.t.back() / pt.incline.dt));
+  EXPECT_GT(first.pile.settle_steps, 0);
+
+  const cdrheo::app::InclineStart start{first.snapshot, first.pile};
+  const auto next = cdrheo::app::run_incline_point(pt, "test", true, &start);
+  ASSERT_EQ(next.status, cdrheo::app::FlowStatus::accelerating) << next.message;
+  EXPECT_EQ(next.pile.n_mobile, first.pile.n_mobile);
+  EXPECT_EQ(next.pile.settle_steps, first.pile.settle_steps);
+  EXPECT_EQ(next.snapshot.size(), first.snapshot.size());
+  EXPECT_EQ(next.steps, std::llround(next.series.t.back() / pt.incline.dt));
+  // Half a time unit after the first run's last row, at 40 degrees the
+  // layer has gained a few per cent of its flow rate, not started from rest.
+  const double q_end = first.series.flow_rate.back(), q_next = next.series.flow_rate.front();
+  EXPECT_GT(q_end, 1.0);
+  EXPECT_NEAR(q_next / q_end, 1.0, 0.05);
+  EXPECT_GT(next.series.flow_rate.back(), q_end);
+}
+
 TEST(InclineStatus, BadParametersAreErrors) {
   cdrheo::app::InclinePoint pt;
   pt.pile.H_D = 15;
