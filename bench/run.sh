@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `make bench`: wall seconds per unit strain at N = 2500, nu = 0.8, for
 # mu = 0 and mu = 0.4, at the default dt and tolerance, on 1 and 2 threads,
-# against plain Gauss-Seidel; the packing generator's time at N = 2500 and
-# 10^4; the NLGS sweep alone in simple shear and the incline at the quick
+# against plain Gauss-Seidel; the cost per contact update at N = 2500, 10^4
+# (1 and 2 threads) and 10^5 (sizes/shear_bench.txt); the packing
+# generator's time at N = 2500, 10^4 and 10^5; the NLGS sweep alone in simple shear and the incline at the quick
 # and the paper pile sizes (kernel_bench.txt); and the solver's
 # work-precision table. One line per case in bench/results/shear_bench.txt
 # (the file is rewritten each time).
@@ -18,6 +19,21 @@ for threads in 1 2; do
   "$build/shear_bench" --preset paper --mu 0 --strain 3 --avg-from 1 --threads $threads --out "$top/bench/results"
   "$build/shear_bench" --preset paper --mu 0.4 --strain 2 --avg-from 1 --threads $threads --out "$top/bench/results"
 done
+# The per-contact cost at any N, and what two solver threads buy there:
+# N = 2500, 10^4 (1 and 2 threads) and 10^5, over short strains (the steps
+# are measured, not the steady values), one after another so that the
+# ratios come from one run (bench/results/sizes/shear_bench.txt).
+sizes="$top/bench/results/sizes"
+mkdir -p "$sizes"; rm -f "$sizes/shear_bench.txt"
+size_case() { "$build/shear_bench" --preset paper --N "$1" --mu "$2" --strain "$3" --avg-from "$4" --threads "$5" --out "$sizes"; }
+size_case 2500 0 1 0.5 1
+size_case 2500 0.4 0.5 0.25 1
+for threads in 1 2; do
+  size_case 10000 0 0.6 0.3 $threads
+  size_case 10000 0.4 0.3 0.15 $threads
+done
+size_case 100000 0 0.1 0.05 1
+size_case 100000 0.4 0.04 0.02 1
 # Plain Gauss-Seidel, single thread: the baseline the defaults are measured against.
 "$build/shear_bench" --preset paper --mu 0 --strain 3 --avg-from 1 --threads 1 --relax 1 --out "$top/bench/results"
 "$build/shear_bench" --preset paper --mu 0.4 --strain 2 --avg-from 1 --threads 1 --relax 1 --out "$top/bench/results"
