@@ -284,9 +284,10 @@ TEST(InclineRest, PileBelowReposeComesToRest) {
   EXPECT_GT(slide.kinetic_energy() / unit, 1.0);
 }
 
-// The run reports a stopped pile and a flow that keeps accelerating as such,
-// with a message that says so, never as steady.
-TEST(InclineStatus, StoppedAndAcceleratingAreReported) {
+namespace {
+
+// A 6 x 6 <D> pile with short windows: runs that end in seconds.
+cdrheo::app::InclinePoint small_pile_point() {
   cdrheo::app::InclinePoint pt;
   pt.pile.Lx_D = 6;
   pt.pile.H_D = 6;
@@ -295,6 +296,15 @@ TEST(InclineStatus, StoppedAndAcceleratingAreReported) {
   pt.bulk_margin_D = 1;
   pt.t_avg = 20;
   pt.t_min = 5;
+  return pt;
+}
+
+}  // namespace
+
+// The run reports a stopped pile and a flow that keeps accelerating as such,
+// with a message that says so, never as steady.
+TEST(InclineStatus, StoppedAndAcceleratingAreReported) {
+  cdrheo::app::InclinePoint pt = small_pile_point();
   pt.incline.theta_deg = 5;
   pt.incline.mu = 0.4;
   pt.t_max = 40;
@@ -318,14 +328,7 @@ TEST(InclineStatus, StoppedAndAcceleratingAreReported) {
 // steps and times counted from its own tilt. A run from rest counts only
 // the steps after its tilt too (not the deposition's).
 TEST(InclineStart, ContinuesFromTheGivenState) {
-  cdrheo::app::InclinePoint pt;
-  pt.pile.Lx_D = 6;
-  pt.pile.H_D = 6;
-  pt.incline.dt = 4e-3;
-  pt.incline.relax = 1.5;
-  pt.bulk_margin_D = 1;
-  pt.t_avg = 20;
-  pt.t_min = 5;
+  cdrheo::app::InclinePoint pt = small_pile_point();
   pt.incline.theta_deg = 40;
   pt.t_max = 10;
   const auto first = cdrheo::app::run_incline_point(pt, "test", true);
