@@ -48,9 +48,10 @@ fmtincb = 'incline, %s (predictions): RMS residual %.2g error bars; θ* = 0 (≤
 incline(i) = Q(i, 9) > 0.5 ? sprintf(fmtincb, 'μ = '.mu(i), Q(i, 3), Q(i, 8), Q(i, 4), Q(i, 5)) \
                            : sprintf(fmtinc, 'μ = '.mu(i), Q(i, 3), Q(i, 6), Q(i, 4), Q(i, 5))
 # Inside the region: the three parameters; on the boundary 1/zeta = 0 the
-# two fitted ones and the 95% limits on 1/zeta and theta*.
-fmtfit = 'A = %.3g(%.2g), κ = %.3g(%.2g), ζ = %.3g(%.2g), χ²/dof = %.1f/%d, θ* = %.1f(%.1f)°'
-fmtfitb = 'A = %.3g(%.2g), κ = %.3g(%.2g), ζ = ∞ (1/ζ ≤ %.2g at 95%%), χ²/dof = %.1f/%d, θ* = 0 (≤ %.1f°)'
+# two fitted ones and the 95% limits on 1/zeta and theta*. Errors as
+# "± err": the "value(err)" shorthand printed 2.43 ± 1.03 as "2.43(1)".
+fmtfit = 'A = %.3g ± %.2g, κ = %.3g ± %.2g, ζ = %.3g ± %.2g, χ²/dof = %.1f/%d, θ* = %.1f ± %.1f°'
+fmtfitb = 'A = %.3g ± %.2g, κ = %.3g ± %.2g, ζ = ∞ (1/ζ ≤ %.2g at 95%%), χ²/dof = %.1f/%d, θ* = 0 (≤ %.1f°)'
 fitlabel(i) = P(i, 28) > 0.5 ? sprintf(fmtfitb, P(i, 2), P(i, 3), P(i, 4), P(i, 5), P(i, 31), P(i, 8), P(i, 9), P(i, 34)) \
                              : sprintf(fmtfit, P(i, 2), P(i, 3), P(i, 4), P(i, 5), P(i, 6), P(i, 7), P(i, 8), P(i, 9), P(i, 12), P(i, 13))
 do for [i=1:n] {
