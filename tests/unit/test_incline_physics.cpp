@@ -349,6 +349,12 @@ TEST(InclineStart, ContinuesFromTheGivenState) {
   EXPECT_GT(q_end, 1.0);
   EXPECT_NEAR(q_next / q_end, 1.0, 0.05);
   EXPECT_GT(next.series.flow_rate.back(), q_end);
+  // A start from another pile (other strip, other grain count) is refused.
+  cdrheo::app::InclinePoint wider = pt, taller = pt;
+  wider.pile.Lx_D = 8;
+  taller.pile.H_D = 8;
+  EXPECT_THROW(cdrheo::app::run_incline_point(wider, "test", true, &start), cdrheo::Error);
+  EXPECT_THROW(cdrheo::app::run_incline_point(taller, "test", true, &start), cdrheo::Error);
 }
 
 TEST(InclineStatus, BadParametersAreErrors) {
