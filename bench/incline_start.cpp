@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
     cli.add_string("--cache", cache, "cache folder of the run from rest");
     std::string save;
     cli.add_string("--save", save, "write the continued run's point file here (its series show the approach)");
+    double scale = 1.0;
+    cli.add_positive("--scale-flow", scale,
+                     "multiply every velocity and spin of the start by this (a start nearer a faster plateau)");
     double t_min = -1;
     cli.add_nonneg("--continued-t-min", t_min, "the continued run's t_min (no plateau verdict before it); default the study's",
                    "sqrt(length/g)");
@@ -71,7 +74,12 @@ int main(int argc, char** argv) {
     }
     if (start.status != app::FlowStatus::steady) throw Error("the start run in " + start_file + " is not steady: " + start.message);
     if (start.snapshot.size() == 0) throw Error(start_file + " holds no final configuration");
-    const app::InclineStart from_state{start.snapshot, start.pile};
+    app::InclineStart from_state{start.snapshot, start.pile};
+    for (std::size_t k = 0; k < from_state.grains.size(); ++k) {
+      from_state.grains.vx[k] *= scale;
+      from_state.grains.vy[k] *= scale;
+      from_state.grains.w[k] *= scale;
+    }
 
     Timed rest, cont;
     std::thread a([&] {
@@ -90,8 +98,8 @@ int main(int argc, char** argv) {
       app::save_incline_result(save, cont.r);
     }
 
-    std::printf("# %s, theta = %g deg, mu = %g, H = %g <D>; continued from the final state of %s: %s\n",
-                app::study_of(common).name.c_str(), theta, base.incline.mu, base.pile.H_D, start_file.c_str(),
+    std::printf("# %s, theta = %g deg, mu = %g, H = %g <D>; continued from the final state of %s (velocities x %g): %s\n",
+                app::study_of(common).name.c_str(), theta, base.incline.mu, base.pile.H_D, start_file.c_str(), scale,
                 start.message.c_str());
     print_run("from rest", rest);
     print_run("continued", cont);
