@@ -2,17 +2,18 @@
 // run from its own deposition (at rest, as every sweep point is) and from
 // the final state of a steady run at another angle on the same pile
 // (continuation, the run in the point file --start), side by side on two
-// threads. Prints per run the verdict,
-// the time to the plateau, steps and CPU seconds, and the bulk values with
-// their errors; then the difference of each bulk value in combined errors.
+// threads. Prints per run the verdict, the time to the plateau, steps and
+// CPU seconds; then each bulk value of both with its error and their
+// difference in combined errors.
 // The run from rest is cached like a sweep point (same key); the continued
 // run is not. The start file is read whatever its key (another code
 // version's point file will do: only its final grains are used).
 //   incline_start --preset paper --theta 14 --start out/cache/<hash>.h5 --cache /tmp/cache
 #include <cmath>
 #include <cstdio>
-#include <string>
+#include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "base/cpu_clock.hpp"
@@ -55,9 +56,11 @@ int main(int argc, char** argv) {
     double scale = 1.0;
     cli.add_positive("--scale-flow", scale,
                      "multiply every velocity and spin of the start by this (a start nearer a faster plateau)");
-    double t_min = -1;
-    cli.add_nonneg("--continued-t-min", t_min, "the continued run's t_min (no plateau verdict before it); default the study's",
-                   "sqrt(length/g)");
+    double t_min = 0;
+    bool t_min_given = false;
+    cli.add_nonneg("--continued-t-min", t_min,
+                   "the continued run's t_min (no plateau verdict before it); not given: the study's", "sqrt(length/g)");
+    cli.on_given("--continued-t-min", [&t_min_given] { t_min_given = true; });
     cli.parse();
     app::InclinePoint base;
     app::apply_incline_preset(app::study_of(common), base);
@@ -66,7 +69,7 @@ int main(int argc, char** argv) {
     app::InclinePoint pt = base;
     pt.incline.theta_deg = theta;
     app::InclinePoint cont_pt = pt;
-    if (t_min >= 0) cont_pt.t_min = t_min;
+    if (t_min_given) cont_pt.t_min = t_min;
     app::InclineResult start;
     {
       const std::lock_guard<std::mutex> lock(app::h5_mutex());
@@ -80,19 +83,34 @@ int main(int argc, char** argv) {
       from_state.grains.vy[k] *= scale;
       from_state.grains.w[k] *= scale;
     }
+    // Every input checked before the two runs start (an error inside a run
+    // is carried out of its thread below, never a crash).
+    app::check_incline_point(pt);
+    app::check_incline_point(cont_pt);
+    app::check_incline_start(cont_pt, from_state);
 
     Timed rest, cont;
+    std::exception_ptr rest_failed;
     std::thread a([&] {
-      const double c0 = thread_cpu_seconds();
-      rest.r = app::run_or_load_incline_result(pt, cache, true);
-      rest.cpu = thread_cpu_seconds() - c0;
+      try {
+        const double c0 = thread_cpu_seconds();
+        rest.r = app::run_or_load_incline_result(pt, cache, true);
+        rest.cpu = thread_cpu_seconds() - c0;
+      } catch (...) {
+        rest_failed = std::current_exception();
+      }
     });
-    {
+    std::exception_ptr cont_failed;
+    try {
       const double c0 = thread_cpu_seconds();
       cont.r = app::run_incline_point(cont_pt, "continued", true, &from_state);
       cont.cpu = thread_cpu_seconds() - c0;
+    } catch (...) {
+      cont_failed = std::current_exception();
     }
     a.join();
+    for (const auto& e : {rest_failed, cont_failed})
+      if (e) std::rethrow_exception(e);
     if (!save.empty()) {
       const std::lock_guard<std::mutex> lock(app::h5_mutex());
       app::save_incline_result(save, cont.r);

@@ -3,9 +3,9 @@
 # mu = 0 and mu = 0.4, at the default dt and tolerance, on 1 and 2 threads,
 # against plain Gauss-Seidel; the cost per contact update at N = 2500, 10^4
 # (1 and 2 threads) and 10^5 (sizes/shear_bench.txt); the packing
-# generator's time at N = 2500, 10^4 and 10^5; the NLGS sweep alone in simple shear and the incline at the quick
-# and the paper pile sizes (kernel_bench.txt); and the solver's
-# work-precision table. One line per case in bench/results/shear_bench.txt
+# generator's time at N = 2500, 10^4 and 10^5; the NLGS sweep alone in
+# simple shear and the incline at the quick and the paper pile sizes
+# (kernel_bench.txt); and the solver's work-precision table. One line per case in bench/results/shear_bench.txt
 # (the file is rewritten each time).
 # Usage: bench/run.sh BUILD_DIR
 set -euo pipefail

@@ -60,6 +60,16 @@ void check_incline_point(const InclinePoint& pt) {
                 fmt("%g", pt.bulk_margin_D) + " <D> from the base and the surface: raise H or lower the margin");
 }
 
+void check_incline_start(const InclinePoint& pt, const InclineStart& start) {
+  const double Lx = pt.pile.Lx_D * pt.material.mean_diameter();
+  if (!(std::abs(start.pile.Lx - Lx) <= 1e-9 * Lx))
+    throw Error("the start's strip is " + fmt("%g", start.pile.Lx) + " wide, the point's " + fmt("%g", Lx));
+  const std::size_t n = pile_grain_count(pt.pile, pt.material);
+  if (start.pile.n_mobile != n || start.grains.size() != start.pile.n_mobile + start.pile.n_fixed)
+    throw Error("the start holds " + std::to_string(start.pile.n_mobile) + " mobile grains of " +
+                std::to_string(start.grains.size()) + ", the point's pile " + std::to_string(n));
+}
+
 namespace {
 
 // Stage 2: tilted, run until a verdict. Steady: r.t_steady, r.plateau set,
@@ -172,20 +182,9 @@ void judge_window(const InclinePoint& pt, const std::string& where, InclineResul
   }
 }
 
-// A start must be a pile of this point: the same strip and grain count.
-void check_start(const InclinePoint& pt, const InclineStart& start) {
-  const double Lx = pt.pile.Lx_D * pt.material.mean_diameter();
-  if (!(std::abs(start.pile.Lx - Lx) <= 1e-9 * Lx))
-    throw Error("the start's strip is " + fmt("%g", start.pile.Lx) + " wide, the point's " + fmt("%g", Lx));
-  const std::size_t n = pile_grain_count(pt.pile, pt.material);
-  if (start.pile.n_mobile != n || start.grains.size() != start.pile.n_mobile + start.pile.n_fixed)
-    throw Error("the start holds " + std::to_string(start.pile.n_mobile) + " mobile grains of " +
-                std::to_string(start.grains.size()) + ", the point's pile " + std::to_string(n));
-}
-
 Incline deposit_or_restart(const InclinePoint& pt, const InclineStart* start, InclineResult& r) {
   if (start) {
-    check_start(pt, *start);
+    check_incline_start(pt, *start);
     r.pile = start->pile;
     return Incline(pt.incline, start->grains, PeriodicStrip(start->pile.Lx));
   }

@@ -128,6 +128,10 @@ struct InclineStart {
   PileInfo pile;   // of the deposition the grains came from
 };
 
+// Throws cdrheo::Error unless `start` is a pile of this point (the same
+// strip width and grain count); run_incline_point checks it too.
+void check_incline_start(const InclinePoint& pt, const InclineStart& start);
+
 // Runs the point: from its own deposition, or tilting `start` to the
 // point's angle. A flow that is not steady comes back with that status and
 // no bulk values (profiles of the averaging window are not computed);
