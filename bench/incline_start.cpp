@@ -41,6 +41,33 @@ void print_run(const char* what, const Timed& t) {
               r.t_steady, static_cast<long long>(r.steps), t.cpu, r.from_cache ? " (read from the cache)" : "");
 }
 
+// The run from rest (cached) on a second thread beside the continued one;
+// an error in either is rethrown here after both ended.
+void run_both(const app::InclinePoint& pt, const app::InclinePoint& cont_pt, const app::InclineStart& from_state,
+              const std::string& cache, Timed& rest, Timed& cont) {
+  std::exception_ptr rest_failed;
+  std::thread a([&] {
+    try {
+      const double c0 = thread_cpu_seconds();
+      rest.r = app::run_or_load_incline_result(pt, cache, true);
+      rest.cpu = thread_cpu_seconds() - c0;
+    } catch (...) {
+      rest_failed = std::current_exception();
+    }
+  });
+  std::exception_ptr cont_failed;
+  try {
+    const double c0 = thread_cpu_seconds();
+    cont.r = app::run_incline_point(cont_pt, "continued", true, &from_state);
+    cont.cpu = thread_cpu_seconds() - c0;
+  } catch (...) {
+    cont_failed = std::current_exception();
+  }
+  a.join();
+  for (const auto& e : {rest_failed, cont_failed})
+    if (e) std::rethrow_exception(e);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -90,27 +117,7 @@ int main(int argc, char** argv) {
     app::check_incline_start(cont_pt, from_state);
 
     Timed rest, cont;
-    std::exception_ptr rest_failed;
-    std::thread a([&] {
-      try {
-        const double c0 = thread_cpu_seconds();
-        rest.r = app::run_or_load_incline_result(pt, cache, true);
-        rest.cpu = thread_cpu_seconds() - c0;
-      } catch (...) {
-        rest_failed = std::current_exception();
-      }
-    });
-    std::exception_ptr cont_failed;
-    try {
-      const double c0 = thread_cpu_seconds();
-      cont.r = app::run_incline_point(cont_pt, "continued", true, &from_state);
-      cont.cpu = thread_cpu_seconds() - c0;
-    } catch (...) {
-      cont_failed = std::current_exception();
-    }
-    a.join();
-    for (const auto& e : {rest_failed, cont_failed})
-      if (e) std::rethrow_exception(e);
+    run_both(pt, cont_pt, from_state, cache, rest, cont);
     if (!save.empty()) {
       const std::lock_guard<std::mutex> lock(app::h5_mutex());
       app::save_incline_result(save, cont.r);
