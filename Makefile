@@ -64,7 +64,7 @@ incline-height: build
 	$(BUILD)/incline_height --theta 12 --mu 0 --heights 25,50 --threads $(JOBS) --table bench/results/incline_height.txt
 
 # Pressure-controlled shear against fixed volume in replica errors (12 replicas of four
-# points, two feedback strains; docs/pressure_shear.md): bench/results/pressure_consistency.txt.
+# points, two feedback constants; docs/pressure_shear.md): bench/results/pressure_consistency.txt.
 pressure-consistency: build
 	$(BUILD)/pressure_consistency --replicas 12 --threads $(JOBS) --table bench/results/pressure_consistency.txt
 

@@ -6,7 +6,11 @@
 // strains must agree with each other. The points are cached like sweep
 // points, with the study's windows and numerics (--preset / --study).
 //   pressure_consistency --points 0:0.70,0:0.78,0.4:0.70,0.4:0.75 --replicas 12
-//       --feedback-strains 20,40 --table bench/results/pressure_consistency.txt
+//       --feedback-strains 20,40 --feedback-strains-I 2,4 --table bench/results/pressure_consistency.txt
+// The k-th feedback runs the sweeps' rule (study pressure_strain and
+// pressure_strain_I): a point of target inertial number I has the strain
+// constant max(tau_k, c_k / I).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -81,7 +85,8 @@ double nu_error_from_pressure(const std::vector<app::ShearPoint>& fixed, const a
 // The table: per point and quantity the fixed-volume value and, per
 // feedback strain, the controlled one and its z; untrusted points named.
 void write_table(std::ofstream& out, const app::SweepSettings& s, const std::vector<app::ShearPoint>& fixed,
-                 const app::SweepOutcome& f, const app::SweepOutcome& c, const std::vector<double>& taus) {
+                 const app::SweepOutcome& f, const app::SweepOutcome& c, const std::vector<double>& taus,
+                 const std::vector<double>& constants) {
   out << "# pressure-controlled against fixed-volume shear, " << s.replicas << " replicas each (errors: the replica "
       << "scatter, measure/replica_mean.hpp); N = " << s.base.n << ", " << app::window_text(s.base)
       << ", dstrain = " << s.base.shear.dstrain << ", tol = " << s.base.shear.tol << ", filter strain "
@@ -89,9 +94,9 @@ void write_table(std::ofstream& out, const app::SweepSettings& s, const std::vec
       << s.base.seed + kSeedOffset << "+\n"
       << "# z = (controlled - fixed) / combined error; the fixed nu's error is its pressure's, "
          "(err p / p) / (dln p / dnu), the slope the secant to the nearest point of the same friction; "
-         "z_tau: the last feedback strain against the first\n"
+         "z_tau: the last feedback (strain constant max(tau, c / I)) against the first\n"
       << "# mu nu quantity fixed err";
-  for (const double tau : taus) out << "  tau" << tau << " err z";
+  for (std::size_t k = 0; k < taus.size(); ++k) out << "  tau" << taus[k] << "|" << constants[k] << "/I err z";
   out << "  z_tau\n";
   for (std::size_t k = 0; k < fixed.size(); ++k)
     for (const char* q : {"nu", "p_over_gd2", "sigma_over_p", "T_over_p", "gd_over_sqrtT", "inertial_number"}) {
@@ -101,13 +106,13 @@ void write_table(std::ofstream& out, const app::SweepSettings& s, const std::vec
       char buf[160];
       std::snprintf(buf, sizeof buf, "%g %.3f %-16s %.5g %.2g", fixed[k].shear.mu, fixed[k].nu, q, a.mean, a.error);
       out << buf;
-      for (std::size_t t = 0; t < taus.size(); ++t) {
-        const measure::MeanError b = steady(c, k * taus.size() + t, q);
+      for (std::size_t t = 0; t < constants.size(); ++t) {
+        const measure::MeanError b = steady(c, k * constants.size() + t, q);
         std::snprintf(buf, sizeof buf, "  %.5g %.2g %+.2f", b.mean, b.error,
                       (b.mean - a.mean) / std::hypot(a.error, b.error));
         out << buf;
       }
-      const measure::MeanError first = steady(c, k * taus.size(), q), last = steady(c, (k + 1) * taus.size() - 1, q);
+      const measure::MeanError first = steady(c, k * constants.size(), q), last = steady(c, (k + 1) * constants.size() - 1, q);
       std::snprintf(buf, sizeof buf, "  %+.2f", (last.mean - first.mean) / std::hypot(first.error, last.error));
       out << buf << "\n";
     }
@@ -126,14 +131,20 @@ int main(int argc, char** argv) {
     auto& common = cli.common();
     app::SweepSettings s;
     app::add_sweep_options(cli, s);
-    std::string points = "0:0.70,0:0.78,0.4:0.70,0.4:0.75", strains = "20,40";
+    std::string points = "0:0.70,0:0.78,0.4:0.70,0.4:0.75", strains = "20,40", strains_I = "2,4";
     std::string table = "bench/results/pressure_consistency.txt";
     cli.add_string("--points", points, "state points mu:nu, comma-separated");
-    cli.add_string("--feedback-strains", strains, "pressure feedback strains to run, comma-separated");
+    cli.add_string("--feedback-strains", strains, "pressure feedback strain constants tau, comma-separated");
+    cli.add_string("--feedback-strains-I", strains_I,
+                   "their parts in 1 / I, c, one per tau (a point of target I runs with max(tau, c / I))");
     cli.add_string("--table", table, "output table");
     cli.parse();
     const auto pts = parse_points(points);
-    const auto taus = app::parse_number_list(strains, "--feedback-strains", 1e-3, 1e6, "a feedback strain");
+    const auto taus = app::parse_number_list(strains, "--feedback-strains", 1e-3, 1e6, "a feedback strain constant");
+    const auto constants = app::parse_number_list(strains_I, "--feedback-strains-I", 0, 1e6, "a feedback constant");
+    if (constants.size() != taus.size())
+      throw Error("--feedback-strains-I: " + std::to_string(constants.size()) + " values for " +
+                  std::to_string(taus.size()) + " feedback strains");
     if (s.replicas < 2) throw Error("--replicas: at least 2, the errors here are the replica scatter's");
     s.base.seed = common.seed;
     std::ofstream out(table);  // opened before the runs: an unwritable path fails at once
@@ -152,18 +163,18 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < fixed.size(); ++k) {
       const measure::MeanError p = steady(f, k, "p_over_gd2");
       if (std::isnan(p.mean)) throw Error("fixed-volume point " + std::to_string(k) + " did not run or is untrusted");
-      for (const double tau : taus) {
+      for (std::size_t t = 0; t < taus.size(); ++t) {
         app::ShearPoint c = fixed[k];
         c.nu -= kLooserStart;
         c.seed += kSeedOffset;
         c.shear.pressure = p.mean * c.shear.gamma_dot * c.shear.gamma_dot;
-        c.shear.pressure_strain = tau;
+        c.shear.pressure_strain = std::max(taus[t], constants[t] / app::prescribed_inertial_number(c));
         controlled.push_back(c);
       }
     }
     const app::SweepOutcome c = app::run_sweep(controlled, opt, s.replicas);
 
-    write_table(out, s, fixed, f, c, taus);
+    write_table(out, s, fixed, f, c, taus, constants);
     out.close();
     std::fprintf(stderr, "wrote %s\n", table.c_str());
     return 0;

@@ -115,11 +115,12 @@ void check(const ShearPoint& pt) {
 std::string distrust_reason(const ShearPointResult& r) {
   const std::string solver = solver_distrust_reason(r.capped_fraction, r.max_overlap_over_D);
   if (!solver.empty()) return solver;
-  // A steady run keeps its filtered pressure within twice the target; at the
-  // clamp the feedback is no longer linear and the mean pressure is biased.
+  // Off the feedback's linear part the mean pressure is not the target's
+  // (scene/simple_shear.hpp): a run still approaching it, or one whose
+  // filtered pressure leaves [0.1, 4] of the target in bursts.
   if (r.feedback_clamped_steps > 0)
-    return "pressure feedback at its bound on " + std::to_string(r.feedback_clamped_steps) +
-           " steps of the window (the pressure had not settled)";
+    return "pressure feedback off its linear part on " + std::to_string(r.feedback_clamped_steps) +
+           " steps of the window (the pressure had not settled, or comes in bursts)";
   // The cell still moving: the window began before the feedback settled.
   if (std::abs(r.nu_drift_z) > kMaxDriftZ)
     return "packing fraction drifting over the window (halves differ by " + fmt("%.2g", r.nu_drift_z) +

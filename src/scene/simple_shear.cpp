@@ -231,9 +231,12 @@ void SimpleShear::update_feedback() {
   }
   const double keep = std::min(std::exp(-p_.dstrain / p_.pressure_filter_strain), n / (n + 1.0));
   p_filtered_ = keep * p_filtered_ + (1.0 - keep) * p_step_;
-  const double error = (p_filtered_ - p_.pressure) / p_.pressure;
-  last_.feedback_clamped = std::abs(error) > 1.0;
-  eps_dot_ = p_.gamma_dot / p_.pressure_strain * std::clamp(error, -1.0, 1.0);
+  const double x = p_filtered_ / p_.pressure;
+  // Linear on [0.1, 4], flat above, steep below (ShearParams); -inf before any contact.
+  const double error = x >= 0.1 ? std::min(x - 1.0, 3.0) : (x > 0 ? std::log(10 * x) / std::sqrt(10 * x) - 0.9 : -HUGE_VAL);
+  const double rate = error / p_.pressure_strain;
+  last_.feedback_clamped = x < 0.1 || x > 4.0 || std::abs(rate) > kPressureRateBound;
+  eps_dot_ = p_.gamma_dot * std::clamp(rate, -kPressureRateBound, kPressureRateBound);
 }
 
 // The energy ledger's two looks at the contact velocities: after the free

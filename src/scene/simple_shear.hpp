@@ -46,25 +46,32 @@ struct ShearParams {
   double skin = 0.14;        // Verlet skin, length units (0.1 <D>)
   unsigned threads = 1;      // NLGS threads; results are the same for any number
   // Pressure control, off at 0 (fixed volume). The cell dilates at the rate
-  //   eps_dot = (gamma_dot / pressure_strain) clamp((p_f - pressure) / pressure, -1, 1)
+  //   eps_dot = gamma_dot clamp(e(x) / pressure_strain, -b, b),  x = p_f / pressure,
+  //   e(x) = x - 1 on [0.1, 4], 3 above, ln(10x) / sqrt(10x) - 0.9 below,
   // with p_f the step pressure averaged (exponentially) over the last
-  // pressure_filter_strain. Linear in p, so that a steady run, whose mean
-  // eps_dot is 0, has a mean pressure equal to the target: a saturating
-  // signal would not (one step's pressure fluctuates by about its mean, and
-  // the mean of a concave function of it vanishes above the target). The
-  // clamp, at twice the target, bounds the rate when a start is far off; a
-  // steady run should not reach it (the run layer counts the steps that do).
+  // pressure_filter_strain and b = kPressureRateBound (docs/pressure_shear.md).
+  // Linear where a steady run lives, so that its mean pressure is the
+  // target (<eps_dot> = 0 sets <e(x)> = 0); a window step off the linear part
+  // or at the bound distrusts the point (the run layer counts them). A
+  // logarithmic error held N = 400 points at I = 0.001, whose pressures come
+  // in bursts, at 0.7 and 2.8 times their targets; a linear part of [1/2, 2]
+  // was left in the bursts of most quick points. Flat above, so that a burst
+  // does not throw the cell open. Steep below: near jamming dln p / dln nu
+  // grows like 1/I, the strain constant has to follow it (the study's
+  // max(pressure_strain, pressure_strain_I / I)), and then a start only
+  // 0.005 looser than the steady density, far below the target pressure,
+  // would approach at under 1e-4 per strain in nu. Below 0.1 the error is
+  // logarithmic with the gain of the inertial number p_f stands for,
+  // sqrt(1/x) times the target's.
   // The filter matters: the feedback's work, -2 <p eps_dot> A, is a heat
   // sink in proportion to the covariance of p and eps_dot, and with a filter
   // of 0.01 strain it took T/p 16% low (N = 400, nu = 0.78, mu = 0;
-  // tests/unit/test_pressure_shear.cpp). With 0.25-0.5 and feedback strains
-  // 10-40 the steady values agree. Near the target a pressure error relaxes
-  // at about (dln p / dln nu) / pressure_strain per unit strain, in damped
-  // oscillations of period 2 pi sqrt(pressure_strain * filter / (dln p / dln nu)).
+  // tests/unit/test_pressure_shear.cpp); with 0.25-0.5 the steady values
+  // agree.
   // The volume is held for the first pressure_hold_strain of a run, while
   // the flow develops out of the start: the first steps' collisions read as
   // a pressure many times the target and, fed back, had every run dilate at
-  // the clamp for its first 1.5 strains, far from a start near the steady
+  // the bound for its first 1.5 strains, far from a start near the steady
   // density (N = 400, I = 0.5 to 0.02). The filter starts with the feedback,
   // as a running mean until it has seen one filter strain.
   double pressure = 0.0;
@@ -72,6 +79,10 @@ struct ShearParams {
   double pressure_filter_strain = 0.5;
   double pressure_hold_strain = 1.0;
 };
+
+// The bound on the dilation rate, in units of gamma_dot: a start far looser
+// than its target compresses by at most 10% in area per unit strain.
+inline constexpr double kPressureRateBound = 0.05;
 
 // Throws cdrheo::Error naming the first bad parameter.
 void check_shear_params(const ShearParams& p);
@@ -88,7 +99,7 @@ struct ShearStepReport : StepReport {
   double sllod_work = 0.0;       // work of the SLLOD term over the step
   double affine_work = 0.0;      // work of impulses against the affine flow
   double dissipated = 0.0;       // -sum P.(u_free + u_end)/2
-  bool feedback_clamped = false; // pressure control: the next step's dilation rate is at its bound
+  bool feedback_clamped = false; // pressure control: the next step's feedback is off its linear part or at its bound
 };
 
 // The complete dynamical state between two steps (the run draws no random

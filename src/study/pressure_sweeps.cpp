@@ -25,6 +25,7 @@ void apply_pressure_sweep_preset(const Study& s, PressureSweepSettings& sw, cons
   sw.base.shear.pressure_filter_strain = s.pressure.filter_strain;
   sw.base.shear.pressure_hold_strain = s.pressure.hold_strain;
   sw.dstrain_per_I = s.pressure.dstrain_per_I;
+  sw.pressure_strain_I = s.pressure.pressure_strain_I;
   sw.replicas = s.pressure.replicas;
   sw.frictions.clear();
   for (const StudyFriction* f : s.frictions_for(figure))
@@ -49,6 +50,7 @@ ShearPoint pressure_point(const PressureSweepSettings& s, double mu, double I, d
   const double h = std::min(s.base.shear.dstrain, s.dstrain_per_I * I);
   p.sample_every = std::max(1, static_cast<int>(std::lround(s.base.sample_every * s.base.shear.dstrain / h)));
   p.shear.dstrain = h;
+  p.shear.pressure_strain = std::max(s.base.shear.pressure_strain, s.pressure_strain_I / I);
   if (p.avg_from >= p.strain) throw Error("--avg-from must be below --strain");
   return p;
 }

@@ -25,6 +25,7 @@ struct InertialPoints {
 struct PressureSweepSettings {
   ShearPoint base;  // N, strain, window, numerics, feedback; start nu, pressure, dstrain set per point
   double dstrain_per_I = 1e-2;  // dt * gd = min(base.shear.dstrain, dstrain_per_I * I)
+  double pressure_strain_I = 2;  // the feedback's strain constant at I: max(base.shear.pressure_strain, this / I)
   std::vector<InertialPoints> frictions;  // the study's order
   int replicas = 1;
   std::string cache_dir = kDefaultCacheDir;
@@ -40,7 +41,11 @@ void add_pressure_sweep_options(Cli& cli, PressureSweepSettings& s);
 // The point at inertial number I of friction mu, starting at start_nu. Its
 // step is min(dstrain, dstrain_per_I I): the collisions of a slow, dense
 // flow are resolved at the same overlap per step as a fast one's; its series
-// rows stay evenly spaced in strain (sample_every scaled by the step).
+// rows stay evenly spaced in strain (sample_every scaled by the step). Its
+// feedback's strain constant is max(pressure_strain, pressure_strain_I / I): the
+// first keeps the feedback slow against its filter at large I (a fast one
+// is a heat sink), the second keeps the loop damped near jamming, where
+// dln p / dln nu grows like 1/I (scene/simple_shear.hpp).
 ShearPoint pressure_point(const PressureSweepSettings& s, double mu, double I, double start_nu);
 
 // The points of friction mu, in the study's order (none if it has no such friction).

@@ -56,7 +56,9 @@ struct Study {
     double strain = 0, avg_from = 0;  // window [avg_from, strain]
     double dstrain_per_I = 0;         // dt * gd = min(shear.dstrain, dstrain_per_I * I)
     int sample_every = 0;             // steps per series row at shear.dstrain, scaled with the step
-    double pressure_strain = 0, filter_strain = 0, hold_strain = 0;  // the feedback (scene/simple_shear.hpp)
+    double pressure_strain = 0, pressure_strain_I = 0;  // the feedback's strain constant at I:
+                                                        // max(pressure_strain, pressure_strain_I / I)
+    double filter_strain = 0, hold_strain = 0;  // the feedback (scene/simple_shear.hpp)
     int replicas = 1;
   } pressure;
   InclinePoint incline;  // pile, numerics, protocol; theta and mu: the point of figures 2, 8

@@ -68,7 +68,9 @@ void shear_study_keys(Bind& b, Study& s) {
   b.count("pressure_sweep", "sample_every", s.pressure.sample_every, 1,
           "steps per series row at shear.dstrain (more at smaller steps: rows evenly spaced in strain)");
   b.real("pressure_sweep", "pressure_strain", s.pressure.pressure_strain, positive,
-         "feedback time of the cell's dilation (strain)");
+         "the feedback's strain constant at large I: a point at I uses max(pressure_strain, pressure_strain_I / I)");
+  b.real("pressure_sweep", "pressure_strain_I", s.pressure.pressure_strain_I, nonneg,
+         "the feedback's strain constant times I near jamming, where it grows like 1 / I");
   b.real("pressure_sweep", "filter_strain", s.pressure.filter_strain, positive,
          "strain over which the feedback averages the pressure");
   b.real("pressure_sweep", "hold_strain", s.pressure.hold_strain, nonneg,

@@ -4,6 +4,7 @@
 // work, and the fixed-volume state recovered at its own pressure (run layer).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -27,8 +28,10 @@ using cdrheo::SimpleShear;
 using cdrheo::Tensor2;
 using cdrheo::test_probe::StepProbe;
 
-SimpleShear make_sim(std::size_t n, double nu, double mu, double gd, double pressure, std::uint64_t seed = 7) {
+SimpleShear make_sim(std::size_t n, double nu, double mu, double gd, double pressure, std::uint64_t seed = 7,
+                     double pressure_strain = ShearParams{}.pressure_strain) {
   ShearParams p;
+  p.pressure_strain = pressure_strain;
   p.gamma_dot = gd;
   p.dstrain = 1e-3;
   p.mu = mu;
@@ -88,11 +91,12 @@ TEST(PressureShear, PowerOfTwoRatesAreBitIdentical) {
 // and the ledger disagreed on the dilation's approach), and the stress route
 // closes: int (sigma gamma_dot - 2 p eps_dot) A dt = dissipated + dKE.
 // The target is well below the packing's pressure, so the cell expands for
-// most of the run and the pressure's work is a large part of the budget.
+// most of the run and the pressure's work is a large part of the budget (a
+// short strain constant: far above the target the error stays at 3).
 TEST(PressureShear, EnergyClosesWithThePressureWork) {
   for (const double mu : {0.0, 0.4}) {
     SCOPED_TRACE(testing::Message() << "mu = " << mu);
-    SimpleShear s = make_sim(100, 0.8, mu, 1.0, 5.0);
+    SimpleShear s = make_sim(100, 0.8, mu, 1.0, 5.0, 7, 2.0);
     s.enable_energy(true);
     const StepProbe probe(s);
     const bool rot = s.frictional();
@@ -179,8 +183,63 @@ TEST(PressureShear, PointSettlesAtTheFixedVolumeState) {
   }
 }
 
+// Every step's dilation rate is the documented law of the filtered pressure,
+// gamma_dot clamp(e(x) / tau, -b, b) with x = p_f / p0 and e linear on
+// [0.1, 4]: the cell compresses below the target and dilates above it, and
+// a step off the linear part is flagged.
+TEST(PressureShear, DilationRateFollowsTheDocumentedLaw) {
+  const double gd = 2.0, p0 = 4 * 64 * gd * gd, tau = ShearParams{}.pressure_strain;
+  auto e = [](double x) { return x >= 0.1 ? std::min(x - 1.0, 3.0) : std::log(10 * x) / std::sqrt(10 * x) - 0.9; };
+  EXPECT_DOUBLE_EQ(e(0.1), -0.9);  // continuous where the steep branch begins
+  SimpleShear s = make_sim(100, 0.8, 0.0, gd, p0);
+  int below = 0, above = 0, flagged = 0;
+  for (int k = 0; k < 400; ++k) {
+    s.step();
+    const double x = s.filtered_pressure() / p0;
+    const double want = gd * std::clamp(e(x) / tau, -cdrheo::kPressureRateBound, cdrheo::kPressureRateBound);
+    ASSERT_NEAR(s.dilation_rate(), want, 1e-12 * gd) << "step " << k << ", x = " << x;
+    const bool off = x < 0.1 || x > 4 || std::abs(e(x) / tau) > cdrheo::kPressureRateBound;
+    ASSERT_EQ(s.last().feedback_clamped, off) << "step " << k << ", x = " << x;
+    (x < 1 ? below : above) += 1;
+    flagged += s.last().feedback_clamped;
+    if (x < 1) {
+      ASSERT_LT(s.dilation_rate(), 0.0);
+    } else if (x > 1) {
+      ASSERT_GT(s.dilation_rate(), 0.0);
+    }
+  }
+  std::printf("[measured] %d steps below the target, %d above, %d off the linear part\n", below, above, flagged);
+  EXPECT_GT(below * above, 0) << "the run should cross its target";
+}
+
+// Near jamming dln p / dln nu grows like 1/I, so a point at a small I has a
+// long strain constant (2 / I in the shipped studies: 2000 at I = 0.001).
+// A start far below the target pressure still approaches it: below a tenth
+// of the target the gain follows the inertial number the filtered pressure
+// stands for. Here tau = 1000 at I = 0.02 (a small I's strain constant at an
+// I this cell runs quickly): a linear error capped at -1 could compress by
+// at most 0.8% in nu in the four strains, to 0.786. Measured: nu 0.8128,
+// p_f / p0 0.062, up from 0.01 at 0.5 strain.
+TEST(PressureShear, LooseStartReachesASmallInertialNumber) {
+  ShearParams p;
+  const double I = 0.02, D = Material{}.mean_diameter();
+  p.pressure = cdrheo::app::pressure_at_inertial_number(I, p.gamma_dot, D);
+  p.pressure_strain = 20 / I;
+  p.dstrain = 1e-2 * I;
+  p.tol = 1e-3;
+  p.pressure_hold_strain = 0;
+  SimpleShear s = cdrheo::test_probe::sheared_packing(200, 0.78, p, 5);
+  const int steps = static_cast<int>(std::lround(4.0 / p.dstrain));
+  for (int k = 0; k < steps; ++k) s.step();
+  const double x = s.filtered_pressure() / p.pressure;
+  std::printf("[measured] after 4 strains: nu %.4f, p_f / p0 %.3g\n", s.packing_fraction(), x);
+  EXPECT_GT(s.packing_fraction(), 0.805);
+  EXPECT_GT(x, 0.03);
+}
+
 // A window that starts while the cell is still compressing (target near
-// nu = 0.82, start at 0.76, window from strain 0.2) is flagged, not averaged.
+// nu = 0.82, start at 0.76, window from strain 0.2) is flagged, not averaged:
+// at the feedback's bound, or drifting.
 TEST(PressureShear, UnsettledWindowIsDistrusted) {
   cdrheo::app::ShearPoint pt;
   pt.nu = 0.76;
@@ -191,7 +250,8 @@ TEST(PressureShear, UnsettledWindowIsDistrusted) {
   const auto r = cdrheo::app::run_shear_point(pt, "unsettled", true);
   std::printf("[measured] nu drift over the window: %.3g errors, mean nu %.4f\n", r.nu_drift_z, r.steady.at("nu").mean);
   EXPECT_GT(r.nu_drift_z, 3.0);
-  EXPECT_NE(cdrheo::app::distrust_reason(r).find("drifting"), std::string::npos) << cdrheo::app::distrust_reason(r);
+  EXPECT_NE(cdrheo::app::distrust_reason(r).find("had not settled"), std::string::npos)
+      << cdrheo::app::distrust_reason(r);
 }
 
 // I = gd <D> sqrt(rho_s / <p>) with the grains' density 4/pi, from the mean
