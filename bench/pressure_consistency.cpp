@@ -24,6 +24,7 @@
 #include "measure/block_average.hpp"
 #include "run/relaxation_window.hpp"
 #include "study/density_sweeps.hpp"
+#include "study/pressure_sweeps.hpp"
 
 using namespace cdrheo;
 
@@ -168,7 +169,7 @@ int main(int argc, char** argv) {
         c.nu -= kLooserStart;
         c.seed += kSeedOffset;
         c.shear.pressure = p.mean * c.shear.gamma_dot * c.shear.gamma_dot;
-        c.shear.pressure_strain = std::max(taus[t], constants[t] / app::prescribed_inertial_number(c));
+        c.shear.pressure_strain = app::feedback_strain_at(taus[t], constants[t], app::prescribed_inertial_number(c));
         controlled.push_back(c);
       }
     }

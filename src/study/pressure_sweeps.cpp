@@ -50,7 +50,7 @@ ShearPoint pressure_point(const PressureSweepSettings& s, double mu, double I, d
   const double h = std::min(s.base.shear.dstrain, s.dstrain_per_I * I);
   p.sample_every = std::max(1, static_cast<int>(std::lround(s.base.sample_every * s.base.shear.dstrain / h)));
   p.shear.dstrain = h;
-  p.shear.pressure_strain = std::max(s.base.shear.pressure_strain, s.pressure_strain_I / I);
+  p.shear.pressure_strain = feedback_strain_at(s.base.shear.pressure_strain, s.pressure_strain_I, I);
   if (p.avg_from >= p.strain) throw Error("--avg-from must be below --strain");
   return p;
 }

@@ -6,6 +6,7 @@
 // packing at its own start density (the study's start_densities: near the
 // steady one, so that the feedback's transient is over well before the
 // window) and is a cached point like any other, run as R replicas.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,11 @@ void add_pressure_sweep_options(Cli& cli, PressureSweepSettings& s);
 // is a heat sink), the second keeps the loop damped near jamming, where
 // dln p / dln nu grows like 1/I (scene/simple_shear.hpp).
 ShearPoint pressure_point(const PressureSweepSettings& s, double mu, double I, double start_nu);
+
+// That strain constant: max(pressure_strain, pressure_strain_I / I).
+inline double feedback_strain_at(double pressure_strain, double pressure_strain_I, double I) {
+  return std::max(pressure_strain, pressure_strain_I / I);
+}
 
 // The points of friction mu, in the study's order (none if it has no such friction).
 std::vector<ShearPoint> pressure_sweep(const PressureSweepSettings& s, double mu);
