@@ -38,6 +38,16 @@ constexpr int kMaxStretches = 12;
 // (tests/unit/test_pressure_shear.cpp); docs/pressure_shear.md.
 constexpr double kMaxDriftZ = 4.0;
 
+// Pressure control: the largest distance of the window's mean pressure from
+// the target, in its batch-means error. Where the filtered pressure stays on
+// the feedback's linear part the mean is the target; excursions off it (a
+// burst above 4 p0, a quiet stretch below p0 / 10, the rate bound) shift
+// the mean by what they leave uncorrected, and this measures that shift
+// directly. The loop holds the mean tighter than its error (the paper
+// study's 13 trusted controlled points: |z| <= 0.6), so 4 errors flags
+// only a shift well beyond the error of the point's inertial number.
+constexpr double kMaxPressureZ = 4.0;
+
 // Mean and batch-means error of x over the rows with strain in [lo, hi].
 measure::MeanError steady_between(const std::vector<double>& strain, const std::vector<double>& x, double lo,
                                   double hi) {
@@ -115,11 +125,12 @@ void check(const ShearPoint& pt) {
 std::string distrust_reason(const ShearPointResult& r) {
   const std::string solver = solver_distrust_reason(r.capped_fraction, r.max_overlap_over_D);
   if (!solver.empty()) return solver;
-  // Off the feedback's linear part the mean pressure is not the target's
-  // (scene/simple_shear.hpp): a run still approaching it, or one whose
-  // filtered pressure leaves [0.1, 4] of the target in bursts.
-  if (r.feedback_clamped_steps > 0)
-    return "pressure feedback off its linear part on " + std::to_string(r.feedback_clamped_steps) +
+  // A point sits at its inertial number when its mean pressure is the
+  // target's; steps off the feedback's linear part (scene/simple_shear.hpp)
+  // are harmless when they leave that mean in place.
+  if (std::abs(r.pressure_z) > kMaxPressureZ)
+    return "mean pressure off its target by " + fmt("%.2g", r.pressure_z) +
+           " errors, the feedback off its linear part on " + std::to_string(r.feedback_clamped_steps) +
            " steps of the window (the pressure had not settled, or comes in bursts)";
   // The cell still moving: the window began before the feedback settled.
   if (std::abs(r.nu_drift_z) > kMaxDriftZ)
@@ -273,6 +284,8 @@ void steady_averages(ShearPointResult& r) {
     const measure::MeanError a = steady_between(s.strain, s.nu, r.window_from, mid);
     const measure::MeanError b = steady_between(s.strain, s.nu, mid, r.window_to);
     r.nu_drift_z = (b.mean - a.mean) / std::hypot(a.error, b.error);
+    const measure::MeanError& p = r.steady["p_over_gd2"];
+    r.pressure_z = (p.mean - pt.shear.pressure / (pt.shear.gamma_dot * pt.shear.gamma_dot)) / p.error;
   }
   r.relaxation_strain =
       energy_relaxation_strain(s, window_packing_fraction(pt, s, r.window_from, r.window_to), r.window_from, r.window_to);

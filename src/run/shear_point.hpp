@@ -59,8 +59,9 @@ struct ShearPointResult {
   double mean_overlap_over_D = 0; // mean overlap of loaded contacts over the run / <D>
   double energy_closure = 0;      // (injected - dissipated - dKE) / injected, exact ledger
   double stress_closure = 0;      // (int sigma gd A dt - dissipated - dKE) / int sigma gd A dt (and the p dA work)
-  std::int64_t feedback_clamped_steps = 0;  // pressure control: window steps whose feedback was at its clamp
+  std::int64_t feedback_clamped_steps = 0;  // pressure control: window steps off the feedback's linear part
   double nu_drift_z = 0;  // pressure control: (nu of the window's second half - first half) / combined error
+  double pressure_z = 0;  // pressure control: (window's mean p - target) / its error
   double wall_seconds = 0, packing_seconds = 0;
   double cpu_seconds = 0;          // process CPU (all threads) of the run after the packing
   std::vector<Snapshot> snapshots;

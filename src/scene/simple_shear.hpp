@@ -51,8 +51,9 @@ struct ShearParams {
   // with p_f the step pressure averaged (exponentially) over the last
   // pressure_filter_strain and b = kPressureRateBound (docs/pressure_shear.md).
   // Linear where a steady run lives, so that its mean pressure is the
-  // target (<eps_dot> = 0 sets <e(x)> = 0); a window step off the linear part
-  // or at the bound distrusts the point (the run layer counts them). A
+  // target (<eps_dot> = 0 sets <e(x)> = 0); the run layer counts window steps
+  // off the linear part or at the bound, and distrusts a point whose mean
+  // pressure they leave off the target. A
   // logarithmic error held N = 400 points at I = 0.001, whose pressures come
   // in bursts, at 0.7 and 2.8 times their targets; a linear part of [1/2, 2]
   // was left in the bursts of most quick points. Flat above, so that a burst

@@ -64,6 +64,7 @@ void shear_point_fields(A&& a, R& r) {
   a.field("diagnostics/stress_closure", r.stress_closure);
   a.field("diagnostics/feedback_clamped_steps", r.feedback_clamped_steps);
   a.field("diagnostics/nu_drift_z", r.nu_drift_z);
+  a.field("diagnostics/pressure_z", r.pressure_z);
 }
 
 // The cache file: the key (checked by load_cached before reading), the

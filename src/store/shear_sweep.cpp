@@ -61,6 +61,7 @@ ShearPointResult combine_shear_replicas(std::vector<ShearPointResult> runs,
     out.max_overlap_over_D = std::max(out.max_overlap_over_D, r.max_overlap_over_D);
     out.feedback_clamped_steps = std::max(out.feedback_clamped_steps, r.feedback_clamped_steps);
     if (std::abs(r.nu_drift_z) > std::abs(out.nu_drift_z)) out.nu_drift_z = r.nu_drift_z;
+    if (std::abs(r.pressure_z) > std::abs(out.pressure_z)) out.pressure_z = r.pressure_z;
     out.wall_seconds += r.wall_seconds;
     out.cpu_seconds += r.cpu_seconds;
     out.packing_seconds += r.packing_seconds;

@@ -26,7 +26,7 @@ struct InertialPoints {
 struct PressureSweepSettings {
   ShearPoint base;  // N, strain, window, numerics, feedback; start nu, pressure, dstrain set per point
   double dstrain_per_I = 1e-2;  // dt * gd = min(base.shear.dstrain, dstrain_per_I * I)
-  double pressure_strain_I = 2;  // the feedback's strain constant at I: max(base.shear.pressure_strain, this / I)
+  double pressure_strain_I = 0.2;  // the feedback's strain constant at I: max(base.shear.pressure_strain, this / I)
   std::vector<InertialPoints> frictions;  // the study's order
   int replicas = 1;
   std::string cache_dir = kDefaultCacheDir;

@@ -213,7 +213,7 @@ TEST(PressureShear, DilationRateFollowsTheDocumentedLaw) {
 }
 
 // Near jamming dln p / dln nu grows like 1/I, so a point at a small I has a
-// long strain constant (2 / I in the shipped studies: 2000 at I = 0.001).
+// long strain constant (0.2 / I in the shipped studies: 200 at I = 0.001).
 // A start far below the target pressure still approaches it: below a tenth
 // of the target the gain follows the inertial number the filtered pressure
 // stands for. Here tau = 1000 at I = 0.02 (a small I's strain constant at an
@@ -251,6 +251,28 @@ TEST(PressureShear, UnsettledWindowIsDistrusted) {
   std::printf("[measured] nu drift over the window: %.3g errors, mean nu %.4f\n", r.nu_drift_z, r.steady.at("nu").mean);
   EXPECT_GT(r.nu_drift_z, 3.0);
   EXPECT_NE(cdrheo::app::distrust_reason(r).find("had not settled"), std::string::npos)
+      << cdrheo::app::distrust_reason(r);
+}
+
+// A feedback too slow to reach its target (tau = 1e5 from nu = 0.70, whose
+// pressure is far below that of I = 0.05) leaves the window's mean pressure
+// off the target, and the point is distrusted for it, whatever the drift.
+TEST(PressureShear, MeanPressureOffTheTargetIsDistrusted) {
+  cdrheo::app::ShearPoint pt;
+  pt.n = 100;
+  pt.nu = 0.70;
+  pt.strain = 2;
+  pt.avg_from = 1;
+  pt.shear.tol = 1e-3;
+  pt.shear.pressure = cdrheo::app::pressure_at_inertial_number(0.05, pt.shear.gamma_dot, pt.material.mean_diameter());
+  pt.shear.pressure_strain = 1e5;
+  pt.shear.pressure_hold_strain = 0;
+  const auto r = cdrheo::app::run_shear_point(pt, "too slow", true);
+  const auto& p = r.steady.at("p_over_gd2");
+  std::printf("[measured] mean p / target %.3g, off it by %.3g errors; nu %.4f\n",
+              p.mean * pt.shear.gamma_dot * pt.shear.gamma_dot / pt.shear.pressure, r.pressure_z, r.steady.at("nu").mean);
+  EXPECT_LT(r.pressure_z, -4.0);
+  EXPECT_NE(cdrheo::app::distrust_reason(r).find("mean pressure off its target"), std::string::npos)
       << cdrheo::app::distrust_reason(r);
 }
 

@@ -40,22 +40,31 @@ TEST(PressureSweep, QuickStudyPointsHoldThePressureOfTheirInertialNumber) {
   EXPECT_THROW(app::pressure_point(s, 0, -0.1, 0.8), Error);
 }
 
-TEST(PressureSweep, AnyReplicasClampOrDriftDistrustsThePoint) {
-  auto run = [](std::uint64_t seed, std::int64_t clamped, double drift) {
+// A replica point takes its worst replica's diagnostics. Steps off the
+// feedback's linear part alone do not distrust it; a mean pressure off its
+// target or a drifting packing fraction in any replica does.
+TEST(PressureSweep, AnyReplicasPressureOffTargetOrDriftDistrustsThePoint) {
+  auto run = [](std::uint64_t seed, std::int64_t clamped, double drift, double pz) {
     app::ShearPointResult r;
     r.point.seed = seed;
     r.point.shear.pressure = 10;
     r.steady["nu"] = {0.8, 0.001, 100, 4};
     r.feedback_clamped_steps = clamped;
     r.nu_drift_z = drift;
+    r.pressure_z = pz;
     return r;
   };
   std::vector<measure::ReplicaValues> values;
-  EXPECT_EQ(app::distrust_reason(app::combine_shear_replicas({run(1, 0, 0.5), run(2, 0, -1), run(3, 0, 1)}, values)), "");
-  const app::ShearPointResult clamped = app::combine_shear_replicas({run(1, 0, 0.5), run(2, 12, 0), run(3, 0, 1)}, values);
+  auto point = [&](std::vector<app::ShearPointResult> runs) { return app::combine_shear_replicas(std::move(runs), values); };
+  EXPECT_EQ(app::distrust_reason(point({run(1, 0, 0.5, 1), run(2, 0, -1, -2), run(3, 0, 1, 0)})), "");
+  const app::ShearPointResult clamped = point({run(1, 0, 0.5, 1), run(2, 12, 0, -3.5), run(3, 0, 1, 0)});
   EXPECT_EQ(clamped.feedback_clamped_steps, 12);
-  EXPECT_NE(app::distrust_reason(clamped), "");
-  const app::ShearPointResult drift = app::combine_shear_replicas({run(1, 0, 0.5), run(2, 0, 1), run(3, 0, -6)}, values);
+  EXPECT_EQ(clamped.pressure_z, -3.5);
+  EXPECT_EQ(app::distrust_reason(clamped), "");
+  const app::ShearPointResult off = point({run(1, 0, 0.5, 1), run(2, 12, 0, -4.5), run(3, 0, 1, 0)});
+  EXPECT_NE(app::distrust_reason(off).find("mean pressure off its target by -4.5 errors"), std::string::npos)
+      << app::distrust_reason(off);
+  const app::ShearPointResult drift = point({run(1, 0, 0.5, 0), run(2, 0, 1, 0), run(3, 0, -6, 0)});
   EXPECT_EQ(drift.nu_drift_z, -6);
-  EXPECT_NE(app::distrust_reason(drift), "");
+  EXPECT_NE(app::distrust_reason(drift).find("drifting"), std::string::npos);
 }
