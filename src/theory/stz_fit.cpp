@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "theory/solve1d.hpp"
 #include "theory/stz.hpp"
 #include "theory/stz_curve.hpp"
+#include "theory/stz_linear_limit.hpp"
 #include "theory/stz_parametrisation.hpp"
 #include "theory/stz_profile.hpp"
 
@@ -324,12 +326,38 @@ StzProfilePoint profile_stz(const StzData& d, double inv_zeta, const std::vector
   return StzHeldChi2(d, sigma).at(StzProfiled::inv_zeta, inv_zeta);
 }
 
+namespace {
+
+// The free fit; where it finds no minimum, the failure says what the
+// family's edge kappa -> 0 gives (theory/stz_linear_limit.hpp): the paper
+// study's mu = 0.4 sweep walks there.
+Solution free_fit(const StzData& d, const StzPivots& pivots) {
+  try {
+    return effective_variance_fit(d, {pivots, true, 0.0});
+  } catch (const StzFitFailed& e) {
+    std::string edge;
+    try {
+      const StzLinearLimit L = fit_stz_linear_limit(d);
+      char buf[320];
+      std::snprintf(buf, sizeof buf,
+                    "; at the family's edge kappa -> 0 (A -> infinity), y = a s - b / s fits with a = %.4g(%.2g), "
+                    "b = %.4g(%.2g), chi2/dof = %.3g/%d, yield s* = sqrt(b / a) = %.4g",
+                    L.a, L.a_err, L.b, L.b_err, L.chi2, L.dof, L.s_star);
+      edge = buf;
+    } catch (const Error&) {
+    }
+    throw StzFitFailed(e.what() + edge);
+  }
+}
+
+}  // namespace
+
 StzFit fit_stz(const StzData& d) {
   check_data(d);
   GslHandlerOff guard;
   const StzPivots pivots = data_pivots(d);
   StzFit fit;
-  const Solution free = effective_variance_fit(d, {pivots, true, 0.0});
+  const Solution free = free_fit(d, pivots);
   fit.inv_zeta_free = free.p.c;
   fit.inv_zeta_free_err = std::sqrt(free.cov_raw()[2][2]);
   // c <= 0 is outside the physical region: the constrained fit is at c = 0.

@@ -1,0 +1,25 @@
+#pragma once
+// The edge kappa -> 0 of the STZ family (theory/stz.hpp) at fixed A kappa
+// and A / zeta: f(s) = A [sinh(kappa s) - cosh(kappa s) / (zeta s)] tends to
+//   y = a s - b / s,   a = A kappa > 0, b = A / zeta >= 0,
+// a finite yield s* = sqrt(b / a) with kappa -> 0 and zeta -> infinity. A
+// sweep whose chi2 keeps falling along that edge has no STZ minimum (the
+// trust region walks towards A = infinity); this two-parameter fit, linear
+// in (a, b), says what the family's best description then is.
+#include "theory/stz.hpp"
+
+namespace cdrheo::theory {
+
+struct StzLinearLimit {
+  double a = 0, a_err = 0, b = 0, b_err = 0;
+  double chi2 = 0;  // with the effective variances y_err^2 + (f'(s) s_err)^2
+  int dof = 0;      // points - 2 (points - 1 with b held at 0)
+  double s_star = 0;  // sqrt(b / a)
+};
+
+// Weighted least squares with the effective variances iterated to a fixed
+// point; b >= 0 (a negative best b is refitted at b = 0). StzData as for
+// fit_stz; cdrheo::Error for fewer than 3 points or a non-positive a.
+StzLinearLimit fit_stz_linear_limit(const StzData& d);
+
+}  // namespace cdrheo::theory
