@@ -37,6 +37,9 @@ do for [i=1:n] {
 # Fits solid over the points' range of I, dotted where they extrapolate.
 lo(i) = real(word(lo, i)); hi(i) = real(word(hi, i))
 inside(i, x) = (x >= lo(i) && x <= hi(i))
+# The axis reaches below the smallest I of any friction (down to 10^-2 at least).
+xmin = 0.01
+do for [i=1:n] { if (lo(i) < xmin) { xmin = lo(i) } }
 field(str, k) = real(system("echo '".str."' | cut -d, -f".k))
 S(i, k) = field(word(sat, i), k)
 L(i, k) = field(word(lin, i), k)
@@ -48,7 +51,7 @@ do for [fmt in 'png pdf'] {
   set output outstem.'.'.fmt
   set multiplot layout 1,2 title 'Beyond the paper: pressure-controlled simple shear, the constitutive laws μ(I) and φ(I)'
   set logscale x
-  set xrange [0.01:1]
+  set xrange [(xmin < 0.01 ? xmin / 1.6 : 0.01):1]
   set format x '10^{%L}'
   set xlabel 'inertial number I = γ̇⟨D⟩(ρ_s/p)^{1/2}'
   set ylabel 'effective friction σ/p'
