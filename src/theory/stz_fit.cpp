@@ -341,8 +341,8 @@ Solution free_fit(const StzData& d, const StzPivots& pivots) {
       char buf[320];
       std::snprintf(buf, sizeof buf,
                     "; at the family's edge kappa -> 0 (A -> infinity), y = a s - b / s fits with a = %.4g(%.2g), "
-                    "b = %.4g(%.2g), chi2/dof = %.3g/%d, yield s* = sqrt(b / a) = %.4g",
-                    L.a, L.a_err, L.b, L.b_err, L.chi2, L.dof, L.s_star);
+                    "b = %.4g(%.2g), chi2/dof = %.3g/%d (p = %.2g), yield s* = sqrt(b / a) = %.4g",
+                    L.a, L.a_err, L.b, L.b_err, L.chi2, L.dof, L.p_value, L.s_star);
       edge = buf;
     } catch (const Error&) {
     }

@@ -14,12 +14,13 @@ struct StzLinearLimit {
   double a = 0, a_err = 0, b = 0, b_err = 0;
   double chi2 = 0;  // with the effective variances y_err^2 + (f'(s) s_err)^2
   int dof = 0;      // points - 2 (points - 1 with b held at 0)
+  double p_value = 0;  // P(chi2_dof >= chi2)
   double s_star = 0;  // sqrt(b / a)
 };
 
 // Weighted least squares with the effective variances iterated to a fixed
-// point; b >= 0 (a negative best b is refitted at b = 0). StzData as for
-// fit_stz; cdrheo::Error for fewer than 3 points or a non-positive a.
+// point; b >= 0 (a negative best b is refitted at b = 0). cdrheo::Error
+// for fewer than 3 points, a non-positive sigma/p or error, or a <= 0.
 StzLinearLimit fit_stz_linear_limit(const StzData& d);
 
 }  // namespace cdrheo::theory

@@ -57,6 +57,12 @@ TEST(StzLinearLimit, BadInputIsRefused) {
   d.s.resize(2), d.s_err.resize(2), d.y.resize(2), d.y_err.resize(2);
   EXPECT_THROW(fit_stz_linear_limit(d), cdrheo::Error);
   EXPECT_THROW(fit_stz_linear_limit(on_curve(-1.0, 0.0)), cdrheo::Error);
+  StzData zero = on_curve(1.0, 0.0);
+  zero.s[3] = 0.0;  // would divide by zero
+  EXPECT_THROW(fit_stz_linear_limit(zero), cdrheo::Error);
+  StzData no_error = on_curve(1.0, 0.0);
+  no_error.y_err[2] = 0.0;
+  EXPECT_THROW(fit_stz_linear_limit(no_error), cdrheo::Error);
 }
 
 // The paper study's mu = 0.4 fixed-volume sweep (N = 2500, nu = 0.60-0.80;
