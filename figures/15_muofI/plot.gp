@@ -31,15 +31,16 @@ do for [i=1:n] {
     l = system("grep -v '^#' '".fl."' | awk 'NF{print $1\",\"$3\",\"$5\",\"$6\",\"$7\",\"$9\",\"$11\",\"$12\",\"$13; exit}'")
   } else { l = 'NaN,NaN,NaN,0,NaN,NaN,NaN,0,0' }
   sat = sat.' '.s; lin = lin.' '.l
-  stats f(i) using 1 nooutput name 'R'
-  lo = lo.' '.sprintf('%g', R_min); hi = hi.' '.sprintf('%g', R_max)
+  # The range of I of the trusted points (the fitted ones), NaN without any.
+  r = system("grep -v '^#' '".f(i)."' | awk 'NF && $5 > 0.5 {if (n++ == 0 || $1 < a) a = $1; if ($1 > b) b = $1} END {if (n) print a, b; else print \"NaN NaN\"}'")
+  lo = lo.' '.word(r, 1); hi = hi.' '.word(r, 2)
 }
-# Fits solid over the points' range of I, dotted where they extrapolate.
+# Fits solid over the trusted points' range of I, dotted where they extrapolate.
 lo(i) = real(word(lo, i)); hi(i) = real(word(hi, i))
 inside(i, x) = (x >= lo(i) && x <= hi(i))
-# The axis reaches below the smallest I of any friction (down to 10^-2 at least).
+# The axis reaches below the smallest I drawn, trusted or not (down to 10^-2 at least).
 xmin = 0.01
-do for [i=1:n] { if (lo(i) < xmin) { xmin = lo(i) } }
+do for [i=1:n] { stats f(i) using 1 nooutput name 'R'; if (R_min < xmin) { xmin = R_min } }
 field(str, k) = real(system("echo '".str."' | cut -d, -f".k))
 S(i, k) = field(word(sat, i), k)
 L(i, k) = field(word(lin, i), k)
