@@ -5,8 +5,12 @@
 // as its predictions: their distance from the curve in error bars, and the
 // yield-stress verdict (src/analysis/stz_controlled.hpp): does sigma/p tend
 // to a finite value as gd/sqrt(T) -> 0, and is it the STZ one (zeta finite)?
+// Where the STZ fit finds no minimum, its iteration walking to the family's
+// edge kappa -> 0, that edge (src/theory/stz_linear_limit.hpp) is the curve
+// drawn and tested.
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "analysis/alpha_fit.hpp"
 #include "analysis/stz_controlled.hpp"
@@ -28,7 +32,15 @@ void write_prediction(app::FigureOutput& out, io::H5Writer& h5, const std::strin
                                 {"gd_over_sqrtT", &p.y}, {"gd_over_sqrtT_err", &p.y_err}, {"residual", &p.residual},
                                 {"sigma_over_p_on_curve", &p.s_on_curve}})
     h5.dataset(g + "/" + name, *v);
+  h5.attr(g, "curve", p.on_edge ? "the STZ family's edge kappa -> 0, fitted to the fixed-volume points (/stz_edge_" +
+                                      tag + ")"
+                                : "the STZ fit to the fixed-volume points (/stz_" + tag + ")");
   h5.attr(g, "rms_residual", p.rms_residual);
+  h5.attr(g, "chi2", p.chi2);
+  h5.attr(g, "p_value", p.p_value);
+  h5.attr(g, "largest_residual", p.worst_residual);
+  h5.attr(g, "largest_residual_I", p.worst_I);
+  h5.attr(g, "sigma_over_p_on_curve_at_lowest_rate", p.s_on_curve_at_lowest);
   h5.attr(g, "lowest_rate_fixed", p.lowest_rate_fixed);
   h5.attr(g, "lowest_rate_controlled", p.lowest_rate_controlled);
   h5.attr(g, "verdict", verdict);
@@ -38,29 +50,44 @@ void write_prediction(app::FigureOutput& out, io::H5Writer& h5, const std::strin
                   {p.I, p.nu, p.s, p.s_err, p.y, p.y_err, p.residual, p.s_on_curve}, out.header_lines());
 }
 
-// One friction: the fixed-volume fit, its tables, and the controlled points against it.
+// One friction: the fixed-volume fit (or, where the STZ fit finds no
+// minimum, the family's edge), its tables, and the controlled points against it.
 void analyse(app::FigureOutput& out, io::H5Writer& h5, double mu, const app::SweepOutcome* fixed,
              const app::SweepOutcome* controlled, double alpha_max_nu) {
-  const std::string tag = app::friction_tag(mu);
+  const std::string tag = app::friction_tag(mu), name = "mu = " + tag.substr(2) + ": ";
   if (!fixed) {
-    out.not_drawn("mu = " + tag.substr(2) + ": pressure-controlled points without a fixed-volume sweep to fit");
+    out.not_drawn(name + "pressure-controlled points without a fixed-volume sweep to fit");
     return;
   }
-  app::StzShearAnalysis a;
+  std::optional<app::StzShearAnalysis> a;
+  std::optional<app::StzEdgeAnalysis> edge;
   try {
     a = app::analyse_stz_sweep(*fixed, mu, alpha_max_nu);
   } catch (const theory::StzFitFailed& e) {
-    out.not_drawn("mu = " + tag.substr(2) + ": " + e.what() + ", so no fit to test");
-    return;
+    if (!e.no_convergence()) {
+      out.not_drawn(name + e.what() + ", so no fit to test");
+      return;
+    }
+    try {
+      edge = app::analyse_stz_edge(*fixed, mu, e.what());
+    } catch (const Error& edge_failed) {
+      out.not_drawn(name + e.what() + ", and its edge kappa -> 0 does not fit either (" + edge_failed.what() +
+                    "), so no fit to test");
+      return;
+    }
   }
-  app::write_stz_h5(h5, "/stz_" + tag, a);
-  app::write_stz_tables(out, tag, a);
+  if (a) {
+    app::write_stz_h5(h5, "/stz_" + tag, *a);
+    app::write_stz_tables(out, tag, *a);
+  } else {
+    app::write_stz_edge(out, h5, "/stz_edge_" + tag, tag, *edge);
+  }
   if (!controlled) {
-    out.not_drawn("mu = " + tag.substr(2) + ": no pressure-controlled sweep, so no prediction to test");
+    out.not_drawn(name + "no pressure-controlled sweep, so no prediction to test");
     return;
   }
   app::write_sweep_h5(h5, "/controlled_" + tag, *controlled);
-  const app::StzControlledPrediction p = app::predict_controlled(a, *controlled);
+  const app::StzControlledPrediction p = a ? app::predict_controlled(*a, *controlled) : app::predict_controlled(*edge, *controlled);
   const std::string verdict = app::yield_stress_verdict(p);
   write_prediction(out, h5, tag, p, verdict);
   app::golden_sweep_points(out, *controlled, {"gd_over_sqrtT", "T_over_p"}, tag);

@@ -1,5 +1,6 @@
 #include "figkit/stz_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -44,6 +45,23 @@ std::vector<std::pair<std::string, double>> fit_row(const StzShearAnalysis& a) {
   return row;
 }
 
+// curve_<tag>.dat: a fitted branch sampled from its yield s* (rate 0) to
+// 1.1 x the largest sigma/p of the points.
+template <class Rate>
+void write_curve(const FigureOutput& out, const std::string& tag, double s_star, const std::vector<double>& s,
+                 Rate rate) {
+  double s_max = s_star;
+  for (double v : s) s_max = std::max(s_max, v);
+  std::vector<double> cs, cy;
+  const int n = 200;
+  for (int k = 0; k <= n; ++k) {
+    const double v = s_star + (1.1 * s_max - s_star) * k / n;
+    cs.push_back(v);
+    cy.push_back(k == 0 ? 0.0 : rate(v));
+  }
+  io::write_table(out.file("curve_" + tag + ".dat"), {"sigma_over_p", "gd_over_sqrtT"}, {cs, cy}, out.header_lines());
+}
+
 }  // namespace
 
 void write_stz_tables(const FigureOutput& out, const std::string& tag, const StzShearAnalysis& a) {
@@ -61,16 +79,42 @@ void write_stz_tables(const FigureOutput& out, const std::string& tag, const Stz
                    a.Tp_balance, a.Tp_balance_err, a.Tp_theory, a.Tp_theory_err, a.Tp_alpha_measured, a.Tp_means,
                    a.Tp_means_err, a.s_means, a.y_means},
                   out.header_lines());
-  double s_max = f.s_star;
-  for (double s : a.s) s_max = std::max(s_max, s);
-  std::vector<double> cs, cy;
-  const int n = 200;
-  for (int k = 0; k <= n; ++k) {
-    const double s = f.s_star + (1.1 * s_max - f.s_star) * k / n;
-    cs.push_back(s);
-    cy.push_back(k == 0 ? 0.0 : theory::stz_rate(f.p, s));
+  write_curve(out, tag, f.s_star, a.s, [&f](double s) { return theory::stz_rate(f.p, s); });
+}
+
+void write_stz_edge(const FigureOutput& out, io::H5Writer& h5, const std::string& group, const std::string& tag,
+                    const StzEdgeAnalysis& e) {
+  const theory::StzLinearLimit& L = e.fit;
+  const std::string g = group + "/fit";
+  h5.attr(g, "model",
+          "gd/sqrt(T) = a s - b / s, s = sigma/p: the STZ family's edge kappa -> 0 at fixed a = A kappa, b = A / zeta; "
+          "simple-shear points only");
+  h5.attr(g, "why", "the STZ fit found no minimum: " + e.why);
+  h5.attr(g, "method",
+          "weighted least squares of y s = -b + a s^2 (errors sigma s), sigma^2 = y_err^2 + (f'(s) s_err)^2 iterated "
+          "to a fixed point; b >= 0");
+  h5.attr(g, "mu", e.mu);
+  const std::vector<std::pair<std::string, double>> row = {
+      {"mu", e.mu}, {"a", L.a}, {"a_err", L.a_err}, {"b", L.b}, {"b_err", L.b_err}, {"cov_ab", L.cov_ab},
+      {"chi2", L.chi2}, {"dof", static_cast<double>(L.dof)}, {"p_value", L.p_value}, {"s_star", L.s_star},
+      {"s_star_err", L.s_star_err}, {"points", static_cast<double>(e.s.size())}};
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> values;
+  for (const auto& [name, v] : row) {
+    if (name != "mu") h5.attr(g, name, v);
+    names.push_back(name), values.push_back({v});
   }
-  io::write_table(out.file("curve_" + tag + ".dat"), {"sigma_over_p", "gd_over_sqrtT"}, {cs, cy}, out.header_lines());
+  for (const auto& [name, v] : {std::pair{"nu", &e.nu}, {"sigma_over_p", &e.s}, {"sigma_over_p_err", &e.s_err},
+                                {"gd_over_sqrtT", &e.y}, {"gd_over_sqrtT_err", &e.y_err}, {"residual", &e.residual},
+                                {"sigma_over_p_on_curve", &e.s_on_curve}})
+    h5.dataset(group + "/" + name, *v);
+  io::write_table(out.file("edge_fit_" + tag + ".dat"), names, values, out.header_lines());
+  // The first five columns are stz_shear's of write_stz_tables: the plot reads either.
+  io::write_table(out.file("stz_shear_" + tag + ".dat"),
+                  {"nu", "sigma_over_p", "sigma_over_p_err", "gd_over_sqrtT", "gd_over_sqrtT_err", "residual",
+                   "sigma_over_p_on_curve"},
+                  {e.nu, e.s, e.s_err, e.y, e.y_err, e.residual, e.s_on_curve}, out.header_lines());
+  write_curve(out, tag, L.s_star, e.s, [&L](double s) { return theory::stz_edge_rate(L, s); });
 }
 
 // The parameters are, to first order, linear in the steady means they are

@@ -10,6 +10,7 @@
 // positive and may be +infinity: no yield stress (c = 1/zeta = 0), where
 // f(s) = A sinh(kappa s), s* = 0 (every s > 0 flows) and theta* = 0.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "base/error.hpp"
@@ -18,9 +19,17 @@ namespace cdrheo::theory {
 
 // The least-squares fit found no minimum (a sweep the STZ relation cannot
 // describe, or too few points): a result to report, not a broken run.
+// no_convergence: the free fit's iteration did not converge, which on the
+// paper study's mu = 0.4 sweep is its walk towards the family's edge
+// kappa -> 0 (theory/stz_linear_limit.hpp); figure 17 then tests that edge.
 class StzFitFailed : public Error {
  public:
-  using Error::Error;
+  explicit StzFitFailed(const std::string& what, bool no_convergence = false)
+      : Error(what), no_convergence_(no_convergence) {}
+  bool no_convergence() const { return no_convergence_; }
+
+ private:
+  bool no_convergence_;
 };
 
 struct StzParams {

@@ -189,7 +189,7 @@ InnerResult inner_fit(const StzData& d, const std::vector<double>& sigma, const 
   gsl_vector_free(x0);
   gsl_multifit_nlinear_free(w);
   if (status != GSL_SUCCESS)
-    throw StzFitFailed(std::string("STZ fit did not converge (") + gsl_strerror(status) + ")");
+    throw StzFitFailed(std::string("STZ fit did not converge (") + gsl_strerror(status) + ")", true);
   return out;
 }
 
@@ -346,7 +346,7 @@ Solution free_fit(const StzData& d, const StzPivots& pivots) {
       edge = buf;
     } catch (const Error&) {
     }
-    throw StzFitFailed(e.what() + edge);
+    throw StzFitFailed(e.what() + edge, e.no_convergence());
   }
 }
 

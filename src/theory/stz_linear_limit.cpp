@@ -2,6 +2,7 @@
 
 #include <gsl/gsl_cdf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -23,7 +24,7 @@ StzLinearLimit solve(const StzData& d, const std::vector<double>& sigma, bool b_
     std::vector<double> x(n), ys(n), e(n);
     for (std::size_t k = 0; k < n; ++k) x[k] = d.s[k] * d.s[k], ys[k] = d.y[k] * d.s[k], e[k] = sigma[k] * d.s[k];
     const LineFit L = fit_line(x, ys, e);
-    r.a = L.c1, r.a_err = L.c1_err, r.b = -L.c0, r.b_err = L.c0_err, r.chi2 = L.chi2, r.dof = L.dof;
+    r.a = L.c1, r.a_err = L.c1_err, r.b = -L.c0, r.b_err = L.c0_err, r.cov_ab = -L.cov01, r.chi2 = L.chi2, r.dof = L.dof;
     return r;
   }
   double sxx = 0, sxy = 0;
@@ -68,8 +69,25 @@ StzLinearLimit fit_stz_linear_limit(const StzData& d) {
   if (r.b < 0) r = effective_variance_solve(d, false);
   if (!(r.a > 0)) throw Error("STZ linear limit: gd/sqrt(T) does not rise with sigma/p (a <= 0)");
   r.s_star = std::sqrt(r.b / r.a);
+  // ln s* = (ln b - ln a) / 2: its variance from that of (a, b).
+  if (r.b > 0)
+    r.s_star_err = r.s_star / 2 *
+                   std::sqrt(std::max(0.0, std::pow(r.b_err / r.b, 2) + std::pow(r.a_err / r.a, 2) -
+                                               2 * r.cov_ab / (r.a * r.b)));
   r.p_value = gsl_cdf_chisq_Q(r.chi2, r.dof);
   return r;
+}
+
+double stz_edge_rate(const StzLinearLimit& L, double s) { return L.a * s - L.b / s; }
+
+double stz_edge_stress_ratio(const StzLinearLimit& L, double rate) {
+  if (!(rate >= 0) || !std::isfinite(rate))
+    throw Error("STZ edge: the inverse needs a finite rate >= 0, got " + std::to_string(rate));
+  return (rate + std::sqrt(rate * rate + 4 * L.a * L.b)) / (2 * L.a);
+}
+
+double stz_edge_residual(const StzLinearLimit& L, double s, double s_err, double y, double y_err) {
+  return (y - stz_edge_rate(L, s)) / std::hypot(y_err, (L.a + L.b / (s * s)) * s_err);
 }
 
 }  // namespace cdrheo::theory

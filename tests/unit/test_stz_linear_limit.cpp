@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,32 @@ TEST(StzLinearLimit, BadInputIsRefused) {
   EXPECT_THROW(fit_stz_linear_limit(no_error), cdrheo::Error);
 }
 
+// The yield's error is what it claims: over 2000 noisy copies of points on a
+// known curve (noise in both sigma/p and gd/sqrt(T), as measured points
+// have), the scatter of s* matches the mean reported s_star_err (the SD of
+// a 2000-sample SD is 1.6%), and s* is not biased beyond that.
+TEST(StzLinearLimit, YieldErrorMatchesTheScatterOfCopies) {
+  const StzData truth = on_curve(1.1, 0.03);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const int copies = 2000;
+  double sum = 0, sum2 = 0, sum_err = 0;
+  for (int c = 0; c < copies; ++c) {
+    StzData d = truth;
+    for (std::size_t k = 0; k < d.s.size(); ++k) {
+      d.s[k] += d.s_err[k] * g(rng);
+      d.y[k] += d.y_err[k] * g(rng);
+    }
+    const StzLinearLimit L = fit_stz_linear_limit(d);
+    sum += L.s_star, sum2 += L.s_star * L.s_star, sum_err += L.s_star_err;
+  }
+  const double mean = sum / copies, sd = std::sqrt(sum2 / copies - mean * mean), err = sum_err / copies;
+  std::printf("[measured] s*: mean %.5f (truth %.5f), SD %.5f, mean reported error %.5f\n", mean,
+              std::sqrt(0.03 / 1.1), sd, err);
+  EXPECT_NEAR(sd / err, 1.0, 0.1);
+  EXPECT_NEAR(mean, std::sqrt(0.03 / 1.1), 4 * sd / std::sqrt(copies) + 0.1 * sd);
+}
+
 // The paper study's mu = 0.4 fixed-volume sweep (N = 2500, nu = 0.60-0.80;
 // sigma/p, gd/sqrt(T) and their errors as measured on 2026-12-24): the STZ
 // chi2 falls along the edge towards kappa = 0 and the free fit finds no
@@ -92,6 +119,7 @@ TEST(StzLinearLimit, PaperFrictionalSweepFailsTowardsTheEdge) {
     ADD_FAILURE() << "the fit was expected to find no interior minimum";
   } catch (const StzFitFailed& e) {
     EXPECT_NE(std::string(e.what()).find("kappa -> 0"), std::string::npos) << e.what();
+    EXPECT_TRUE(e.no_convergence());  // figure 17 then tests the edge
   }
 }
 

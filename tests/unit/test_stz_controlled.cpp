@@ -1,0 +1,107 @@
+// Figure 17's test of the pressure-controlled points against the fixed-volume
+// curve (analysis/stz_controlled.hpp), on the STZ family's edge: residuals,
+// the chi2 test and the verdict's conclusion.
+#include "analysis/stz_controlled.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "run/shear_point.hpp"
+#include "theory/stz.hpp"
+#include "theory/stz_linear_limit.hpp"
+
+namespace {
+
+using namespace cdrheo;
+
+constexpr double kA = 1.1, kB = 0.03;  // an edge curve y = a s - b / s, s* = 0.165
+
+// A trusted point with the given steady sigma/p and gd/sqrt(T); under pressure
+// control it prescribes I (gamma_dot 1, <D> = 1.4).
+app::ShearPointResult point(double s, double s_err, double y, double y_err, double I = 0) {
+  app::ShearPointResult r;
+  r.point.nu = 0.8;
+  if (I > 0) r.point.shear.pressure = app::pressure_at_inertial_number(I, r.point.shear.gamma_dot, r.point.material.mean_diameter());
+  r.steady["sigma_over_p"] = {s, s_err};
+  r.steady["gd_over_sqrtT"] = {y, y_err};
+  r.steady["nu"] = {0.8, 0.001};
+  return r;
+}
+
+void add(app::SweepOutcome& o, app::ShearPointResult r) {
+  o.results.push_back(std::move(r));
+  o.failed.emplace_back();
+  o.replicas.emplace_back();
+}
+
+// Fixed-volume points on the edge curve, nudged by +-0.5 of their error.
+app::SweepOutcome fixed_on_edge() {
+  app::SweepOutcome o;
+  int k = 0;
+  for (double s = 0.32; s < 0.62; s += 0.03, ++k)
+    add(o, point(s, 0.001, kA * s - kB / s + (k % 2 ? 0.5 : -0.5) * 0.003, 0.003));
+  return o;
+}
+
+// Controlled points at smaller sigma/p, displaced in gd/sqrt(T) by `shift` errors.
+app::SweepOutcome controlled(double shift) {
+  app::SweepOutcome o;
+  const double I[] = {0.1, 0.05, 0.02, 0.01};
+  const double s[] = {0.30, 0.26, 0.22, 0.20};
+  for (int k = 0; k < 4; ++k) add(o, point(s[k], 0.002, kA * s[k] - kB / s[k] + shift * 0.004, 0.004, I[k]));
+  return o;
+}
+
+// The edge's residual is the STZ one in the limit kappa -> 0 at fixed
+// A kappa and A / zeta, sign included; its inverse undoes the rate.
+TEST(StzEdgeCurve, IsTheLimitOfTheStzResidualAndInverts) {
+  theory::StzLinearLimit L;
+  L.a = kA, L.b = kB;
+  const double kappa = 1e-4;
+  const theory::StzParams q{kA / kappa, kappa, kA / kappa / kB};
+  for (double s : {0.2, 0.35, 0.6}) {
+    const double y = theory::stz_edge_rate(L, s);
+    for (double dy : {-0.01, 0.02})
+      EXPECT_NEAR(theory::stz_edge_residual(L, s, 0.002, y + dy, 0.004),
+                  theory::stz_residual(q, s, 0.002, y + dy, 0.004), 1e-5);
+    EXPECT_GT(theory::stz_edge_residual(L, s, 0.002, y + 0.01, 0.004), 0);  // above the curve: positive
+    EXPECT_NEAR(theory::stz_edge_stress_ratio(L, y), s, 1e-12);
+  }
+  EXPECT_NEAR(theory::stz_edge_stress_ratio(L, 0.0), std::sqrt(kB / kA), 1e-15);  // the yield
+  EXPECT_THROW(theory::stz_edge_stress_ratio(L, -0.1), Error);
+}
+
+TEST(StzControlled, PointsOnTheEdgeCurveFollowIt) {
+  const app::StzEdgeAnalysis e = app::analyse_stz_edge(fixed_on_edge(), 0.4, "STZ fit did not converge");
+  EXPECT_NEAR(e.fit.a, kA, 0.01);
+  EXPECT_NEAR(e.fit.b, kB, 0.002);
+  const app::StzControlledPrediction p = app::predict_controlled(e, controlled(0.0));
+  ASSERT_EQ(p.I.size(), 4u);
+  EXPECT_NEAR(p.I[2], 0.02, 1e-12);
+  EXPECT_TRUE(p.on_edge);
+  EXPECT_LT(p.rms_residual, 0.5);
+  EXPECT_GT(p.p_value, 0.9);
+  EXPECT_NEAR(p.lowest_rate_controlled, kA * 0.20 - kB / 0.20, 1e-12);
+  EXPECT_NEAR(p.s_on_curve_at_lowest, 0.20, 0.002);
+  const std::string v = app::yield_stress_verdict(p);
+  EXPECT_NE(v.find("finds no minimum"), std::string::npos) << v;
+  EXPECT_NE(v.find("follow the curve below the fixed-volume range"), std::string::npos) << v;
+}
+
+// Four points 6 errors of gd/sqrt(T) below the curve (about 4.4 effective
+// errors each, with that of sigma/p; chi2 about 78 on 4): the verdict says
+// the curve misses them.
+TEST(StzControlled, PointsOffTheEdgeCurveAreMissed) {
+  const app::StzEdgeAnalysis e = app::analyse_stz_edge(fixed_on_edge(), 0.4, "STZ fit did not converge");
+  const app::StzControlledPrediction p = app::predict_controlled(e, controlled(-6.0));
+  EXPECT_LT(p.p_value, app::kPredictionMinPValue);
+  EXPECT_LT(p.worst_residual, -3.0);
+  EXPECT_GT(p.rms_residual, 3.0);
+  const std::string v = app::yield_stress_verdict(p);
+  EXPECT_NE(v.find("the curve misses them"), std::string::npos) << v;
+}
+
+}  // namespace
