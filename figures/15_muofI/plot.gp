@@ -19,31 +19,31 @@ pts = '6 3 9 11 13'
 col(i) = word(colours, (slot(i) - 1) % words(colours) + 1)
 pt(i) = int(word(pts, (slot(i) - 1) % words(pts) + 1))
 has_file(file) = (system("test -f '".file."' && echo 1 || echo 0") eq '1')
-# Fit parameters per friction, as words of strings (NaN where not fitted).
-sat = ''; lin = ''; lo = ''; hi = ''
+# Fit parameters per friction, in arrays (NaN where not fitted): read once
+# here, so that drawing a curve forks no process per sample.
+array SAT[n * 6]; array LIN[n * 9]; array LO[n]; array HI[n]
 do for [i=1:n] {
   fs = datadir.'/fit_saturating_'.word(tags, i).'.dat'
   fl = datadir.'/fit_lines_'.word(tags, i).'.dat'
   if (has_file(fs)) {
-    s = system("grep -v '^#' '".fs."' | awk 'NF{print $1\",\"$3\",\"$5\",\"$7\",\"$8\",\"$10; exit}'")
-  } else { s = 'NaN,NaN,NaN,NaN,0,0' }
+    s = system("grep -v '^#' '".fs."' | awk 'NF{print $1, $3, $5, $7, $8, $10; exit}'")
+  } else { s = 'NaN NaN NaN NaN 0 0' }
   if (has_file(fl)) {
-    l = system("grep -v '^#' '".fl."' | awk 'NF{print $1\",\"$3\",\"$5\",\"$6\",\"$7\",\"$9\",\"$11\",\"$12\",\"$13; exit}'")
-  } else { l = 'NaN,NaN,NaN,0,NaN,NaN,NaN,0,0' }
-  sat = sat.' '.s; lin = lin.' '.l
+    l = system("grep -v '^#' '".fl."' | awk 'NF{print $1, $3, $5, $6, $7, $9, $11, $12, $13; exit}'")
+  } else { l = 'NaN NaN NaN 0 NaN NaN NaN 0 0' }
+  do for [k=1:6] { SAT[(i - 1) * 6 + k] = real(word(s, k)) }
+  do for [k=1:9] { LIN[(i - 1) * 9 + k] = real(word(l, k)) }
   # The range of I of the trusted points (the fitted ones), NaN without any.
   r = system("grep -v '^#' '".f(i)."' | awk 'NF && $5 > 0.5 {if (n++ == 0 || $1 < a) a = $1; if ($1 > b) b = $1} END {if (n) print a, b; else print \"NaN NaN\"}'")
-  lo = lo.' '.word(r, 1); hi = hi.' '.word(r, 2)
+  LO[i] = real(word(r, 1)); HI[i] = real(word(r, 2))
 }
 # Fits solid over the trusted points' range of I, dotted where they extrapolate.
-lo(i) = real(word(lo, i)); hi(i) = real(word(hi, i))
-inside(i, x) = (x >= lo(i) && x <= hi(i))
+inside(i, x) = (x >= LO[i] && x <= HI[i])
 # The axis reaches below the smallest I drawn, trusted or not (down to 10^-2 at least).
 xmin = 0.01
 do for [i=1:n] { stats f(i) using 1 nooutput name 'R'; if (R_min < xmin) { xmin = R_min } }
-field(str, k) = real(system("echo '".str."' | cut -d, -f".k))
-S(i, k) = field(word(sat, i), k)
-L(i, k) = field(word(lin, i), k)
+S(i, k) = SAT[(i - 1) * 6 + k]
+L(i, k) = LIN[(i - 1) * 9 + k]
 musat(i, x) = S(i,1) + (S(i,2) - S(i,1)) / (1 + S(i,3) / x)
 ok(c) = (column(5) > 0.5 ? column(c) : NaN)
 bad(c) = (column(5) > 0.5 ? NaN : column(c))
