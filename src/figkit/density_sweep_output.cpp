@@ -1,6 +1,7 @@
 #include "figkit/density_sweep_output.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "figkit/replica_output.hpp"
 #include "io/table.hpp"
@@ -37,6 +38,7 @@ Columns columns(const SweepOutcome& o) {
   c.names.push_back("max_overlap_over_D");
   c.names.push_back("relaxation_strain");  // mean over the replicas
   c.names.push_back("run_strain");         // of the longest replica
+  if (pc) c.names.push_back("continues_I");  // the I of the point it continues; 0: from a packing at start_nu
   c.cols.resize(c.names.size());
   for (std::size_t k = 0; k < o.results.size(); ++k) {
     if (!o.failed[k].empty()) {
@@ -45,8 +47,9 @@ Columns columns(const SweepOutcome& o) {
     }
     const ShearPointResult& r = o.results[k];
     std::size_t col = 0;
+    const ShearPoint* from = r.point.start_from.get();
     if (pc) c.cols[col++].push_back(prescribed_inertial_number(r.point));
-    c.cols[col++].push_back(r.point.nu);
+    c.cols[col++].push_back(from ? std::nan("") : r.point.nu);  // a continued run starts where the one before ended
     c.cols[col++].push_back(r.point.shear.mu);
     c.cols[col++].push_back(static_cast<double>(r.point.n));
     c.cols[col++].push_back(distrust_reason(r).empty() ? 1.0 : 0.0);
@@ -58,6 +61,7 @@ Columns columns(const SweepOutcome& o) {
     c.cols[col++].push_back(r.max_overlap_over_D);
     c.cols[col++].push_back(r.relaxation_strain);
     c.cols[col++].push_back(r.window_to);
+    if (pc) c.cols[col++].push_back(from ? prescribed_inertial_number(*from) : 0.0);
   }
   return c;
 }

@@ -20,7 +20,8 @@ bool is_pressure_sweep(const SweepOutcome& o);
 // Table: nu mu N trusted, then <q> <q>_err for every quantity, capped_fraction,
 // max_overlap_over_D, relaxation_strain, run_strain. Failed points are left
 // out (listed in the header). A pressure-controlled sweep: I start_nu mu N
-// trusted, then nu nu_err and the rest as above.
+// trusted, then nu nu_err and the rest as above, and last continues_I (the
+// I of the point it continued, its start_nu NaN; 0: from a packing).
 void write_sweep_table(const std::string& path, const SweepOutcome& o, const std::vector<std::string>& header);
 
 // HDF5 under `group`: datasets nu, mu, trusted, <q>, <q>_err, capped_fraction,

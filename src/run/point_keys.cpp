@@ -19,7 +19,9 @@ std::string point_key(const ShearPoint& pt) {
                 pt.energy ? 1 : 0, pt.snapshots, s.gamma_dot, s.dstrain, s.mu, s.tol, s.max_sweeps, s.relax, s.anderson,
                 s.anderson_period, s.skin, s.pressure, s.pressure_strain, s.pressure_filter_strain, s.pressure_hold_strain,
                 pt.material.mean_radius, pt.material.relative_width, io::simulation_version().c_str());
-  return buf;
+  std::string key = buf;
+  if (pt.start_from) key += "; start_from={" + point_key(*pt.start_from) + "}";
+  return key;
 }
 
 std::string incline_point_key(const InclinePoint& pt) {

@@ -118,6 +118,14 @@ void check(const ShearPoint& pt) {
     throw Error("a window in relaxation strains needs a maximum strain of at least the strain " + std::to_string(pt.strain));
   const double longest = relaxation_window_on(pt) ? pt.max_strain : pt.strain;
   if (longest / pt.shear.dstrain > 1e9) throw Error("more than 1e9 steps requested: increase the strain step");
+  if (const ShearPoint* from = pt.start_from.get()) {
+    // At fixed volume the start would set the density: only the dilating cell can take another run's state.
+    if (!pressure_controlled(pt.shear)) throw Error("only a pressure-controlled run continues another run");
+    if (from->snapshots < 1) throw Error("the run a point continues must keep its final configuration (snapshots >= 1)");
+    if (from->n != pt.n || from->material.mean_radius != pt.material.mean_radius ||
+        from->material.relative_width != pt.material.relative_width)
+      throw Error("a continued run needs the grains of the run it continues (N and the radius distribution)");
+  }
 }
 
 }  // namespace
@@ -144,7 +152,9 @@ std::string distrust_reason(const ShearPointResult& r) {
 namespace {
 
 void check_control(const ShearPoint& pt, const RunControl& ctl) {
-  if (ctl.start && !ctl.checkpoint.empty()) throw Error("a run from a given start configuration takes no checkpoint");
+  if (pt.start_from && !ctl.start) throw Error("a continued run needs the final configuration of the run it continues");
+  if (ctl.start && !pt.start_from && !ctl.checkpoint.empty())
+    throw Error("a run from a given start configuration takes no checkpoint (its key does not name the start)");
   if (ctl.start && ctl.start->grains.size() != pt.n)
     throw Error("start configuration holds " + std::to_string(ctl.start->grains.size()) + " grains, not " +
                 std::to_string(pt.n));

@@ -4,6 +4,7 @@
 // inputs (the seed fixes the packing; the run itself has no randomness).
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "base/error.hpp"
@@ -33,6 +34,11 @@ struct ShearPoint {
   double max_strain = 0;
   ShearParams shear;        // gamma_dot, dstrain, mu, tol, sweeps, skin
   Material material;
+  // A continued run (pressure control only): it starts from the final
+  // configuration (last snapshot) of this point's run instead of a packing
+  // at nu, and that point's key is part of its own. The predecessor keeps
+  // snapshots >= 1; the store runs or loads it first (store/shear_sweep.hpp).
+  std::shared_ptr<const ShearPoint> start_from;
 };
 
 struct Snapshot {
@@ -81,6 +87,9 @@ std::string distrust_reason(const ShearPointResult& r);
 // start: begin from this configuration (positions, velocities, cell offset;
 // no impulses, so every run from it starts alike) instead of a fresh packing;
 // the strain axis then counts from it. Not combined with checkpoints.
+// `start`: the configuration to start from instead of a packing; a
+// checkpoint goes with it only for a continued point (ShearPoint::start_from,
+// whose key names that start).
 struct RunControl {
   std::string checkpoint;
   double checkpoint_seconds = 300;

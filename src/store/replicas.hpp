@@ -5,6 +5,7 @@
 // never recomputes the ones already run, and a cluster runs them as separate
 // array tasks. The sweeps combine them (measure/replica_mean.hpp).
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,17 @@ inline std::uint64_t replica_seed(std::uint64_t seed, int replica) {
   return seed + static_cast<std::uint64_t>(replica);
 }
 
+// Replica r of a point; a continued shear point (ShearPoint::start_from)
+// continues replica r of its predecessor, so each replica is a chain of its own.
+template <class Point>
+Point replica_of(const Point& p, int r) {
+  Point q = p;
+  q.seed = replica_seed(p.seed, r);
+  if constexpr (requires { p.start_from; })
+    if (p.start_from) q.start_from = std::make_shared<const Point>(replica_of(*p.start_from, r));
+  return q;
+}
+
 // Every point's replicas, point after point: entry k * R + r is replica r
 // of point k (a shear or an incline point: anything with a seed).
 template <class Point>
@@ -23,10 +35,7 @@ std::vector<Point> replica_tasks(const std::vector<Point>& points, int replicas)
   if (replicas < 1) throw Error("replicas must be >= 1, got " + std::to_string(replicas));
   std::vector<Point> tasks;
   for (const Point& p : points)
-    for (int r = 0; r < replicas; ++r) {
-      tasks.push_back(p);
-      tasks.back().seed = replica_seed(p.seed, r);
-    }
+    for (int r = 0; r < replicas; ++r) tasks.push_back(replica_of(p, r));
   return tasks;
 }
 

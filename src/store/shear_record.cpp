@@ -45,7 +45,9 @@ ShearPointResult load_point(const std::string& path) {
 std::optional<ShearPointResult> load_cached(const std::string& path, const ShearPoint& pt) {
   if (!cache_key_matches(path, point_key(pt))) return std::nullopt;
   try {
-    return load_point(path);
+    ShearPointResult r = load_point(path);
+    r.point.start_from = pt.start_from;  // the key matched, so it is this start (not in the file)
+    return r;
   } catch (const Error& e) {
     std::fprintf(stderr, "warning: ignoring unreadable cache file: %s\n", e.what());
     return std::nullopt;

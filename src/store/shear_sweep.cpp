@@ -29,12 +29,23 @@ std::string point_label(const ShearPoint& pt) {
 bool run_or_load_point(const ShearPoint& pt, const std::string& cache_dir, bool quiet, ShearPointResult& out) {
   const std::string path = point_file(cache_dir, pt);
   return load_or_compute(
-      path, point_key(pt), [&] { out = load_point(path); },
+      path, point_key(pt),
+      [&] {
+        out = load_point(path);
+        out.point.start_from = pt.start_from;  // the key matched, so it is this start (not in the file)
+      },
       [&] {
         const std::string label = point_label(pt);
         // A killed sweep resumes each point from its checkpoint beside the cache file.
         RunControl ctl;
         ctl.checkpoint = path + ".ckpt";
+        // A continued point: its predecessor first (cached, or run now under its own lock).
+        ShearPointResult before;
+        if (pt.start_from) {
+          run_or_load_point(*pt.start_from, cache_dir, quiet, before);
+          if (before.snapshots.empty()) throw Error("the run " + label + " continues kept no final configuration");
+          ctl.start = &before.snapshots.back();
+        }
         out = run_shear_point(pt, label, quiet, ctl);
       },
       [&] { save_point(path, out); }, quiet);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "base/error.hpp"
 #include "base/format.hpp"
@@ -26,6 +27,7 @@ void apply_pressure_sweep_preset(const Study& s, PressureSweepSettings& sw, cons
   sw.base.shear.pressure_hold_strain = s.pressure.hold_strain;
   sw.dstrain_per_I = s.pressure.dstrain_per_I;
   sw.pressure_strain_I = s.pressure.pressure_strain_I;
+  sw.continue_below_I = s.pressure.continue_below_I;
   sw.replicas = s.pressure.replicas;
   sw.frictions.clear();
   for (const StudyFriction* f : s.frictions_for(figure))
@@ -57,10 +59,22 @@ ShearPoint pressure_point(const PressureSweepSettings& s, double mu, double I, d
 
 std::vector<ShearPoint> pressure_sweep(const PressureSweepSettings& s, double mu) {
   std::vector<ShearPoint> pts;
-  for (const InertialPoints& f : s.frictions)
-    if (f.mu == mu)
-      for (std::size_t k = 0; k < f.inertial_numbers.size(); ++k)
-        pts.push_back(pressure_point(s, mu, f.inertial_numbers[k], f.start_densities.at(k)));
+  for (const InertialPoints& f : s.frictions) {
+    if (f.mu != mu) continue;
+    std::size_t start = 0;  // the next packing start
+    for (std::size_t k = 0; k < f.inertial_numbers.size(); ++k) {
+      if (!continues_previous(f.inertial_numbers, k, s.continue_below_I)) {
+        pts.push_back(pressure_point(s, mu, f.inertial_numbers[k], f.start_densities.at(start++)));
+        continue;
+      }
+      // From the final configuration of the point before: it keeps one, and
+      // this point's nu is the chain's first start (unused, the key names the start).
+      pts[k - 1].snapshots = std::max(pts[k - 1].snapshots, 1);
+      ShearPoint p = pressure_point(s, mu, f.inertial_numbers[k], pts[k - 1].nu);
+      p.start_from = std::make_shared<const ShearPoint>(pts[k - 1]);
+      pts.push_back(std::move(p));
+    }
+  }
   return pts;
 }
 

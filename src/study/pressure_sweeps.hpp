@@ -5,7 +5,8 @@
 // (scene/simple_shear.hpp, docs/pressure_shear.md). Each run starts from a
 // packing at its own start density (the study's start_densities: near the
 // steady one, so that the feedback's transient is over well before the
-// window) and is a cached point like any other, run as R replicas.
+// window), or below continue_below_I from the final state of the point
+// before it, and is a cached point like any other, run as R replicas.
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -20,13 +21,14 @@ namespace cdrheo::app {
 
 struct InertialPoints {
   double mu = 0;
-  std::vector<double> inertial_numbers, start_densities;  // the same length
+  std::vector<double> inertial_numbers, start_densities;  // one start per point from a packing (StudyFriction)
 };
 
 struct PressureSweepSettings {
   ShearPoint base;  // N, strain, window, numerics, feedback; start nu, pressure, dstrain set per point
   double dstrain_per_I = 1e-2;  // dt * gd = min(base.shear.dstrain, dstrain_per_I * I)
   double pressure_strain_I = 0.2;  // the feedback's strain constant at I: max(base.shear.pressure_strain, this / I)
+  double continue_below_I = 0;     // points below it continue the point before (study/study.hpp continues_previous)
   std::vector<InertialPoints> frictions;  // the study's order
   int replicas = 1;
   std::string cache_dir = kDefaultCacheDir;
@@ -54,7 +56,9 @@ inline double feedback_strain_at(double pressure_strain, double pressure_strain_
   return std::max(pressure_strain, pressure_strain_I / I);
 }
 
-// The points of friction mu, in the study's order (none if it has no such friction).
+// The points of friction mu, in the study's order (none if it has no such
+// friction). A point below continue_below_I continues the one before it
+// (ShearPoint::start_from), which then keeps its final configuration.
 std::vector<ShearPoint> pressure_sweep(const PressureSweepSettings& s, double mu);
 
 // Every friction's sweep, run as one list (study/density_sweeps.hpp).

@@ -27,10 +27,19 @@ struct StudyFriction {
   std::vector<double> densities;  // shear density sweep, packing fractions
   std::vector<double> angles;     // incline angle sweep, degrees
   // Pressure-controlled sweep (beyond the paper): the inertial numbers, and
-  // the packing fraction each of those runs starts from (same length).
+  // the packing fraction of each run that starts from a packing (one per
+  // inertial number but those that continue the point before them, see
+  // continues_previous).
   std::vector<double> inertial_numbers, start_densities;
   int line = 0;                   // of its [[friction]] header, for messages
 };
+
+// Whether point k of a friction's inertial numbers I continues point k - 1
+// (ShearPoint::start_from): below pressure_sweep.continue_below_I (0: none
+// does), and not the first.
+inline bool continues_previous(const std::vector<double>& I, std::size_t k, double continue_below_I) {
+  return k > 0 && I[k] < continue_below_I;
+}
 
 struct Study {
   std::string name;   // "quick", "paper", or the user's
@@ -59,6 +68,7 @@ struct Study {
     double pressure_strain = 0, pressure_strain_I = 0;  // the feedback's strain constant at I:
                                                         // max(pressure_strain, pressure_strain_I / I)
     double filter_strain = 0, hold_strain = 0;  // the feedback (scene/simple_shear.hpp)
+    double continue_below_I = 0;                // see continues_previous
     int replicas = 1;
   } pressure;
   InclinePoint incline;  // pile, numerics, protocol; theta and mu: the point of figures 2, 8

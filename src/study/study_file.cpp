@@ -209,10 +209,6 @@ std::vector<StudyFriction> read_frictions(const toml::node& n, const std::string
     s.angles = read_list(f, "angles", {0, 90, true, true}, file);
     s.inertial_numbers = read_list(f, "inertial_numbers", {0, 10, true, false}, file);
     s.start_densities = read_list(f, "start_densities", {0, 0.9, true, true}, file, true);
-    if (s.inertial_numbers.size() != s.start_densities.size())
-      throw Error(file + ":" + std::to_string(s.line) + ": friction mu = " + fmt("%g", s.mu) + " has " +
-                  std::to_string(s.inertial_numbers.size()) + " inertial_numbers and " +
-                  std::to_string(s.start_densities.size()) + " start_densities: give one start per inertial number");
     if (s.densities.empty() && s.angles.empty() && s.inertial_numbers.empty())
       throw Error(file + ":" + std::to_string(s.line) + ": friction mu = " + fmt("%g", s.mu) +
                   " runs nothing: give densities, angles or inertial_numbers");
@@ -306,6 +302,20 @@ void check_whole(const Study& s, const std::set<std::string>& set) {
     throw Error(s.file + ": density_sweep.avg_from must be below density_sweep.strain");
   if (!(s.pressure.avg_from < s.pressure.strain))
     throw Error(s.file + ": pressure_sweep.avg_from must be below pressure_sweep.strain");
+  for (const StudyFriction& f : s.frictions) {
+    std::size_t packed = 0;
+    for (std::size_t k = 0; k < f.inertial_numbers.size(); ++k)
+      packed += continues_previous(f.inertial_numbers, k, s.pressure.continue_below_I) ? 0 : 1;
+    if (packed != f.start_densities.size())
+      throw Error(s.file + ":" + std::to_string(f.line) + ": friction mu = " + fmt("%g", f.mu) + " has " +
+                  std::to_string(f.inertial_numbers.size()) + " inertial_numbers and " +
+                  std::to_string(f.start_densities.size()) + " start_densities: give one start per inertial number" +
+                  (packed == f.inertial_numbers.size()
+                       ? std::string()
+                       : " that starts from a packing (" + std::to_string(packed) +
+                             "; the others continue the point before them, below pressure_sweep.continue_below_I = " +
+                             fmt("%g", s.pressure.continue_below_I) + ")"));
+  }
   const bool relaxations = s.density.transient_relaxations > 0 || s.density.window_relaxations > 0;
   if (relaxations && !(s.density.max_strain >= s.density.strain))
     throw Error(s.file + ": density_sweep.max_strain (" + fmt("%g", s.density.max_strain) +

@@ -75,6 +75,9 @@ void shear_study_keys(Bind& b, Study& s) {
          "strain over which the feedback averages the pressure");
   b.real("pressure_sweep", "hold_strain", s.pressure.hold_strain, nonneg,
          "the volume is held this long at the start, while the flow develops (strain)");
+  b.real("pressure_sweep", "continue_below_I", s.pressure.continue_below_I, nonneg,
+         "a point below this I starts from the final state of the point before it in its friction's list "
+         "(0: every point from a packing at its start density)");
   b.count("pressure_sweep", "replicas", s.pressure.replicas, 1, "independent runs of every point, seeds seed, seed + 1, ...");
 }
 
