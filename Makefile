@@ -6,7 +6,7 @@ STUDY  ?=
 JOBS   ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build test test-unit figures report golden bench bench-peers bench-precision stress incline-height pressure-consistency calibration cluster-test clean
+.PHONY: all deps build test test-unit figures report golden bench bench-peers bench-precision stress incline-height pressure-consistency pressure-precision calibration cluster-test clean
 
 all: build
 
@@ -67,6 +67,12 @@ incline-height: build
 # points, two feedback constants; docs/pressure_shear.md): bench/results/pressure_consistency.txt.
 pressure-consistency: build
 	$(BUILD)/pressure_consistency --replicas 12 --threads $(JOBS) --table bench/results/pressure_consistency.txt
+
+# Work against precision of the pressure-controlled sweeps at their smallest trusted I
+# (half the strain step, a tighter solve, twice the grains; about 2.5 h of CPU, not in
+# `make test`): bench/results/pressure_precision.txt (docs/pressure_shear.md).
+pressure-precision: build
+	bench/pressure_precision.sh $(BUILD)
 
 # Error bars against replicas (not in `make test`): every replica of a calibration study
 # (studies/calibration/, CALIBRATION: its file name, e.g. quick, quick_long, paper), run or read
