@@ -6,23 +6,31 @@
 
 namespace cdrheo::app {
 
-std::string point_key(const ShearPoint& pt) {
+namespace {
+
+// The inputs part of a shear point's key (no version), a continued point's
+// with its predecessor's inside: one version ends the whole key.
+std::string shear_inputs(const ShearPoint& pt) {
   char buf[1024];
   const ShearParams& s = pt.shear;
   std::snprintf(buf, sizeof buf,
                 "cdrheo-shear-point v6; N=%zu nu=%.17g strain=%.17g avg_from=%.17g transient_relaxations=%.17g "
                 "window_relaxations=%.17g max_strain=%.17g sample_every=%d seed=%llu "
                 "energy=%d snapshots=%d gamma_dot=%.17g dstrain=%.17g mu=%.17g tol=%.17g max_sweeps=%d relax=%.17g anderson=%d/%d "
-                "skin=%.17g pressure=%.17g/%.17g/%.17g/%.17g mean_radius=%.17g relative_width=%.17g; simulation=%s",
+                "skin=%.17g pressure=%.17g/%.17g/%.17g/%.17g mean_radius=%.17g relative_width=%.17g",
                 pt.n, pt.nu, pt.strain, pt.avg_from, pt.transient_relaxations, pt.window_relaxations, pt.max_strain,
                 pt.sample_every, static_cast<unsigned long long>(pt.seed),
                 pt.energy ? 1 : 0, pt.snapshots, s.gamma_dot, s.dstrain, s.mu, s.tol, s.max_sweeps, s.relax, s.anderson,
                 s.anderson_period, s.skin, s.pressure, s.pressure_strain, s.pressure_filter_strain, s.pressure_hold_strain,
-                pt.material.mean_radius, pt.material.relative_width, io::simulation_version().c_str());
+                pt.material.mean_radius, pt.material.relative_width);
   std::string key = buf;
-  if (pt.start_from) key += "; start_from={" + point_key(*pt.start_from) + "}";
+  if (pt.start_from) key += "; start_from={" + shear_inputs(*pt.start_from) + "}";
   return key;
 }
+
+}  // namespace
+
+std::string point_key(const ShearPoint& pt) { return shear_inputs(pt) + "; simulation=" + io::simulation_version(); }
 
 std::string incline_point_key(const InclinePoint& pt) {
   char buf[1400];

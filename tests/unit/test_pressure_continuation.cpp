@@ -48,6 +48,10 @@ TEST(PressureContinuation, PointsBelowTheLimitContinueThePointBefore) {
   EXPECT_EQ(pts[2].snapshots, 0);
   EXPECT_EQ(app::point_key(*pts[1].start_from), app::point_key(pts[0]));
   EXPECT_EQ(app::point_key(*pts[2].start_from), app::point_key(pts[1]));
+  // One simulation version ends the whole key (the chain's inputs come before it).
+  const std::string k2 = app::point_key(pts[2]);
+  EXPECT_EQ(k2.find("; simulation="), k2.rfind("; simulation="));
+  EXPECT_LT(k2.rfind("start_from={"), k2.find("; simulation="));
   // The key names the chain: another start density of the first point is
   // another last point.
   app::PressureSweepSettings other = tiny_chain();
