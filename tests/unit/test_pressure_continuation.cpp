@@ -121,6 +121,11 @@ TEST(PressureContinuation, ContinuedRunStartsWhereItsPredecessorEndedAndIsCached
   EXPECT_NEAR(by_hand.series.nu.front(), grains / end.cell.area(), 1e-12);
   EXPECT_GT(std::abs(by_hand.series.nu.front() - pts[1].nu), 1e-3);  // not a packing at the chain's start density
   EXPECT_TRUE(second.point.start_from);          // a point read back knows its start
+  // Keeping the final configuration changes a predecessor's key, not its values.
+  app::ShearPoint plain = app::replica_of(pts[0], 1);
+  plain.snapshots = 0;
+  const app::ShearPointResult without = app::run_shear_point(plain, "no snapshot", true);
+  for (const auto& [name, m] : without.steady) EXPECT_EQ(first.steady.at(name).mean, m.mean) << name;
   std::filesystem::remove_all(opt.cache_dir);
 }
 
