@@ -86,10 +86,8 @@ std::string distrust_reason(const ShearPointResult& r);
 //
 // start: begin from this configuration (positions, velocities, cell offset;
 // no impulses, so every run from it starts alike) instead of a fresh packing;
-// the strain axis then counts from it. Not combined with checkpoints.
-// `start`: the configuration to start from instead of a packing; a
-// checkpoint goes with it only for a continued point (ShearPoint::start_from,
-// whose key names that start).
+// the strain axis then counts from it. A checkpoint goes with it only for
+// a continued point (ShearPoint::start_from), whose key names that start.
 struct RunControl {
   std::string checkpoint;
   double checkpoint_seconds = 300;
