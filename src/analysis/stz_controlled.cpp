@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "theory/chi2_test.hpp"
 
@@ -45,6 +46,18 @@ void summarise_residuals(StzControlledPrediction& p) {
   p.s_on_curve_at_lowest = n ? p.s_on_curve[lowest] : std::nan("");
 }
 
+// Points against the edge curve, as residuals_on_curve does for an STZ fit.
+StzCurveResiduals residuals_on_edge(const theory::StzLinearLimit& L, const std::vector<double>& s,
+                                    const std::vector<double>& s_err, const std::vector<double>& y,
+                                    const std::vector<double>& y_err) {
+  StzCurveResiduals r;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    r.residual.push_back(theory::stz_edge_residual(L, s[k], s_err[k], y[k], y_err[k]));
+    r.s_on_curve.push_back(y[k] >= 0 ? theory::stz_edge_stress_ratio(L, y[k]) : std::nan(""));
+  }
+  return r;
+}
+
 double lowest(const std::vector<double>& v) { return v.empty() ? std::nan("") : *std::min_element(v.begin(), v.end()); }
 
 }  // namespace
@@ -61,10 +74,9 @@ StzEdgeAnalysis analyse_stz_edge(const SweepOutcome& fixed, double mu, const std
     e.y.push_back(y.mean), e.y_err.push_back(y.error);
   }
   e.fit = theory::fit_stz_linear_limit({e.s, e.s_err, e.y, e.y_err});
-  for (std::size_t k = 0; k < e.s.size(); ++k) {
-    e.residual.push_back(theory::stz_edge_residual(e.fit, e.s[k], e.s_err[k], e.y[k], e.y_err[k]));
-    e.s_on_curve.push_back(e.y[k] >= 0 ? theory::stz_edge_stress_ratio(e.fit, e.y[k]) : std::nan(""));
-  }
+  StzCurveResiduals r = residuals_on_edge(e.fit, e.s, e.s_err, e.y, e.y_err);
+  e.residual = std::move(r.residual);
+  e.s_on_curve = std::move(r.s_on_curve);
   return e;
 }
 
@@ -89,10 +101,9 @@ StzControlledPrediction predict_controlled(const StzShearAnalysis& shear, const 
 
 StzControlledPrediction predict_controlled(const StzEdgeAnalysis& edge, const SweepOutcome& controlled) {
   StzControlledPrediction p = controlled_points(edge.mu, controlled);
-  for (std::size_t k = 0; k < p.s.size(); ++k) {
-    p.residual.push_back(theory::stz_edge_residual(edge.fit, p.s[k], p.s_err[k], p.y[k], p.y_err[k]));
-    p.s_on_curve.push_back(p.y[k] >= 0 ? theory::stz_edge_stress_ratio(edge.fit, p.y[k]) : std::nan(""));
-  }
+  StzCurveResiduals r = residuals_on_edge(edge.fit, p.s, p.s_err, p.y, p.y_err);
+  p.residual = std::move(r.residual);
+  p.s_on_curve = std::move(r.s_on_curve);
   summarise_residuals(p);
   p.on_edge = true;
   p.edge = edge.fit;
