@@ -35,7 +35,8 @@ constexpr int kMaxStretches = 12;
 // 18 settled runs (N = 400, I = 0.05-0.2, window [4, 12]) that difference
 // had an rms of 1.33 errors, so a flag at 3 distrusted one settled run in
 // 20; at 4, three of its own SDs, none. A cell still compressing shows 5.7
-// (tests/unit/test_pressure_shear.cpp); docs/pressure_shear.md.
+// (tests/unit/test_pressure_shear.cpp); docs/pressure_shear.md. A point of
+// replicas is tested on their combined drift (store/shear_sweep.cpp).
 constexpr double kMaxDriftZ = 4.0;
 
 // Pressure control: the largest distance of the window's mean pressure from
@@ -98,6 +99,10 @@ measure::MeanError inertial_number(const measure::MeanError& p_over_gd2, double 
 
 double prescribed_inertial_number(const ShearPoint& pt) {
   return pt.shear.gamma_dot * pt.material.mean_diameter() * std::sqrt(kGrainDensity / pt.shear.pressure);
+}
+
+double pressure_z(const ShearPoint& pt, const measure::MeanError& p_over_gd2) {
+  return (p_over_gd2.mean - pt.shear.pressure / (pt.shear.gamma_dot * pt.shear.gamma_dot)) / p_over_gd2.error;
 }
 
 double pressure_at_inertial_number(double I, double gamma_dot, double mean_diameter) {
@@ -293,9 +298,9 @@ void steady_averages(ShearPointResult& r) {
     const double mid = 0.5 * (r.window_from + r.window_to);
     const measure::MeanError a = steady_between(s.strain, s.nu, r.window_from, mid);
     const measure::MeanError b = steady_between(s.strain, s.nu, mid, r.window_to);
-    r.nu_drift_z = (b.mean - a.mean) / std::hypot(a.error, b.error);
-    const measure::MeanError& p = r.steady["p_over_gd2"];
-    r.pressure_z = (p.mean - pt.shear.pressure / (pt.shear.gamma_dot * pt.shear.gamma_dot)) / p.error;
+    r.nu_drift = {b.mean - a.mean, std::hypot(a.error, b.error), a.n + b.n, std::max(a.block_size, b.block_size)};
+    r.nu_drift_z = r.nu_drift.mean / r.nu_drift.error;
+    r.pressure_z = pressure_z(pt, r.steady["p_over_gd2"]);
   }
   r.relaxation_strain =
       energy_relaxation_strain(s, window_packing_fraction(pt, s, r.window_from, r.window_to), r.window_from, r.window_to);

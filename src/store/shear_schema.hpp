@@ -63,6 +63,7 @@ void shear_point_fields(A&& a, R& r) {
   a.field("diagnostics/energy_closure", r.energy_closure);
   a.field("diagnostics/stress_closure", r.stress_closure);
   a.field("diagnostics/feedback_clamped_steps", r.feedback_clamped_steps);
+  mean_error_fields(a.at("diagnostics"), "nu_drift", r.nu_drift);
   a.field("diagnostics/nu_drift_z", r.nu_drift_z);
   a.field("diagnostics/pressure_z", r.pressure_z);
 }

@@ -55,7 +55,11 @@ ShearPointResult combine_shear_replicas(std::vector<ShearPointResult> runs,
                                         std::vector<measure::ReplicaValues>& values) {
   values.clear();
   if (runs.size() < 2) return std::move(runs.at(0));
-  for (const ShearPointResult& r : runs) values.push_back({r.point.seed, r.steady, distrust_reason(r)});
+  std::vector<measure::MeanError> drifts;
+  for (const ShearPointResult& r : runs) {
+    values.push_back({r.point.seed, r.steady, distrust_reason(r)});
+    drifts.push_back(r.nu_drift);
+  }
   ShearPointResult out = std::move(runs[0]);
   for (auto& [name, me] : out.steady) me = measure::combine_replicas(values, name).value;
   out.wall_seconds = out.cpu_seconds = out.packing_seconds = 0;
@@ -71,13 +75,20 @@ ShearPointResult combine_shear_replicas(std::vector<ShearPointResult> runs,
     out.capped_fraction = std::max(out.capped_fraction, r.capped_fraction);
     out.max_overlap_over_D = std::max(out.max_overlap_over_D, r.max_overlap_over_D);
     out.feedback_clamped_steps = std::max(out.feedback_clamped_steps, r.feedback_clamped_steps);
-    if (std::abs(r.nu_drift_z) > std::abs(out.nu_drift_z)) out.nu_drift_z = r.nu_drift_z;
-    if (std::abs(r.pressure_z) > std::abs(out.pressure_z)) out.pressure_z = r.pressure_z;
     out.wall_seconds += r.wall_seconds;
     out.cpu_seconds += r.cpu_seconds;
     out.packing_seconds += r.packing_seconds;
   }
   out.relaxation_strain = sE;
+  if (pressure_controlled(out.point.shear)) {
+    // The drift and the pressure's offset of the point's mean, in its
+    // replica-combined error: one replica's slow mode, seen as a drift of its
+    // own, is scatter the point's error carries; a drift every replica
+    // shares is a window that began too early (docs/pressure_shear.md).
+    out.nu_drift = measure::combine_replicas(drifts).value;
+    out.nu_drift_z = out.nu_drift.mean / out.nu_drift.error;
+    out.pressure_z = pressure_z(out.point, out.steady.at("p_over_gd2"));
+  }
   return out;
 }
 

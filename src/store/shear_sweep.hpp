@@ -16,10 +16,11 @@ namespace cdrheo::app {
 struct SweepOutcome {
   // In the order of the points. With R >= 2 replicas a result is that of
   // replica 0 (series, snapshots, closures) with the steady values of the
-  // combination (measure/replica_mean.hpp) and the worst replica's trust
+  // combination (measure/replica_mean.hpp) and the worst replica's solver
   // diagnostics (capped fraction, largest overlap; under pressure control,
-  // clamped feedback steps and the drift of nu), so a point is trusted
-  // when every replica is; timings add up.
+  // clamped feedback steps), so its solves are trusted when every
+  // replica's are. Under pressure control the drift of nu and the mean
+  // pressure's offset are the combination's, in its error; timings add up.
   std::vector<ShearPointResult> results;
   std::vector<std::string> failed;  // per point: empty, or why it (one of its replicas) could not run (e.g. jammed)
   // Per point, R >= 2: each replica's seed, steady values and trust ("" trusted).

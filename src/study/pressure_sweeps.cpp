@@ -27,6 +27,7 @@ void apply_pressure_sweep_preset(const Study& s, PressureSweepSettings& sw, cons
   sw.base.shear.pressure_hold_strain = s.pressure.hold_strain;
   sw.dstrain_per_I = s.pressure.dstrain_per_I;
   sw.pressure_strain_I = s.pressure.pressure_strain_I;
+  sw.filter_below_I = s.pressure.filter_below_I;
   sw.continue_below_I = s.pressure.continue_below_I;
   sw.replicas = s.pressure.replicas;
   sw.frictions.clear();
@@ -53,6 +54,7 @@ ShearPoint pressure_point(const PressureSweepSettings& s, double mu, double I, d
   p.sample_every = std::max(1, static_cast<int>(std::lround(s.base.sample_every * s.base.shear.dstrain / h)));
   p.shear.dstrain = h;
   p.shear.pressure_strain = feedback_strain_at(s.base.shear.pressure_strain, s.pressure_strain_I, I);
+  p.shear.pressure_filter_strain = filter_strain_at(s.base.shear.pressure_filter_strain, s.filter_below_I, I);
   if (p.avg_from >= p.strain) throw Error("--avg-from must be below --strain");
   return p;
 }

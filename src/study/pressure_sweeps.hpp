@@ -28,6 +28,7 @@ struct PressureSweepSettings {
   ShearPoint base;  // N, strain, window, numerics, feedback; start nu, pressure, dstrain set per point
   double dstrain_per_I = 1e-2;  // dt * gd = min(base.shear.dstrain, dstrain_per_I * I)
   double pressure_strain_I = 0.2;  // the feedback's strain constant at I: max(base.shear.pressure_strain, this / I)
+  double filter_below_I = 0;       // the filter strain at I: filter_strain_at
   double continue_below_I = 0;     // points below it continue the point before (study/study.hpp continues_previous)
   std::vector<InertialPoints> frictions;  // the study's order
   int replicas = 1;
@@ -54,6 +55,14 @@ ShearPoint pressure_point(const PressureSweepSettings& s, double mu, double I, d
 // That strain constant: max(pressure_strain, pressure_strain_I / I).
 inline double feedback_strain_at(double pressure_strain, double pressure_strain_I, double I) {
   return std::max(pressure_strain, pressure_strain_I / I);
+}
+
+// The feedback's filter strain at I: filter_strain * min(1, I / filter_below_I),
+// filter_strain at every I for filter_below_I = 0. Near jamming the loop's
+// overshoot grows with the filter's lag times dln p / dln nu, which grows
+// like 1 / I (docs/pressure_shear.md).
+inline double filter_strain_at(double filter_strain, double filter_below_I, double I) {
+  return filter_below_I > 0 ? filter_strain * std::min(1.0, I / filter_below_I) : filter_strain;
 }
 
 // The points of friction mu, in the study's order (none if it has no such

@@ -68,6 +68,7 @@ struct Study {
     double pressure_strain = 0, pressure_strain_I = 0;  // the feedback's strain constant at I:
                                                         // max(pressure_strain, pressure_strain_I / I)
     double filter_strain = 0, hold_strain = 0;  // the feedback (scene/simple_shear.hpp)
+    double filter_below_I = 0;  // below it the filter strain shrinks like I (filter_strain_at)
     double continue_below_I = 0;                // see continues_previous
     int replicas = 1;
   } pressure;

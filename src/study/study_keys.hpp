@@ -73,6 +73,9 @@ void shear_study_keys(Bind& b, Study& s) {
          "the feedback's strain constant times I near jamming, where it grows like 1 / I");
   b.real("pressure_sweep", "filter_strain", s.pressure.filter_strain, positive,
          "strain over which the feedback averages the pressure");
+  b.real("pressure_sweep", "filter_below_I", s.pressure.filter_below_I, nonneg,
+         "below this I the filter strain shrinks in proportion to I: filter_strain * min(1, I / filter_below_I) "
+         "(0: filter_strain at every I)");
   b.real("pressure_sweep", "hold_strain", s.pressure.hold_strain, nonneg,
          "the volume is held this long at the start, while the flow develops (strain)");
   b.real("pressure_sweep", "continue_below_I", s.pressure.continue_below_I, nonneg,

@@ -1,8 +1,9 @@
 // The pressure-controlled sweeps of a study (study/pressure_sweeps.hpp): the
 // quick study's points hold the pressure of their I, a step that shrinks
 // with I and rows evenly spaced in strain, the prescribed I comes back from
-// the target, a bad I is refused; and a point of several replicas is
-// distrusted when any replica's feedback was clamped or its nu drifted.
+// the target, a bad I is refused, the feedback's constants follow I; and a
+// point of several replicas is distrusted when its replicas share a drift of
+// nu or a pressure offset.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,31 +41,67 @@ TEST(PressureSweep, QuickStudyPointsHoldThePressureOfTheirInertialNumber) {
   EXPECT_THROW(app::pressure_point(s, 0, -0.1, 0.8), Error);
 }
 
-// A replica point takes its worst replica's diagnostics. Steps off the
-// feedback's linear part alone do not distrust it; a mean pressure off its
-// target or a drifting packing fraction in any replica does.
-TEST(PressureSweep, AnyReplicasPressureOffTargetOrDriftDistrustsThePoint) {
-  auto run = [](std::uint64_t seed, std::int64_t clamped, double drift, double pz) {
+// The feedback's constants at I: the strain constant max(tau, c / I), the
+// filter strain shrinking like I below filter_below_I and constant without it.
+TEST(PressureSweep, FeedbackConstantsFollowTheInertialNumber) {
+  const app::Study& q = app::load_study(app::studies_dir() + "/quick.toml");
+  app::PressureSweepSettings s;
+  app::apply_pressure_sweep_preset(q, s, "");
+  ASSERT_EQ(s.filter_below_I, 0.0);
+  for (const double I : {0.3, 0.01, 0.001}) {
+    const app::ShearPoint p = app::pressure_point(s, 0, I, 0.8);
+    EXPECT_EQ(p.shear.pressure_filter_strain, q.pressure.filter_strain);
+    EXPECT_EQ(p.shear.pressure_strain, std::max(q.pressure.pressure_strain, q.pressure.pressure_strain_I / I));
+  }
+  s.filter_below_I = 0.005;
+  EXPECT_EQ(app::pressure_point(s, 0, 0.05, 0.8).shear.pressure_filter_strain, q.pressure.filter_strain);
+  EXPECT_EQ(app::pressure_point(s, 0, 0.005, 0.8).shear.pressure_filter_strain, q.pressure.filter_strain);
+  EXPECT_NEAR(app::pressure_point(s, 0, 0.002, 0.8).shear.pressure_filter_strain, 0.4 * q.pressure.filter_strain, 1e-15);
+  EXPECT_NEAR(app::pressure_point(s, 0, 0.001, 0.8).shear.pressure_filter_strain, 0.2 * q.pressure.filter_strain, 1e-15);
+}
+
+// A replica point's drift of nu and mean pressure are the combination's, in
+// its replica-combined error (measure/replica_mean.hpp): one replica's excursion
+// is scatter the point's error carries, a drift or an offset every replica
+// shares distrusts it. Steps off the feedback's linear part alone do not.
+TEST(PressureSweep, ReplicasShareADriftOrAnOffsetToDistrustThePoint) {
+  constexpr double kTarget = 10, kErr = 0.1;  // p / gd^2 target (gd = 1) and each replica's error
+  auto run = [](std::uint64_t seed, std::int64_t clamped, double drift_z, double pz) {
     app::ShearPointResult r;
     r.point.seed = seed;
-    r.point.shear.pressure = 10;
+    r.point.shear.pressure = kTarget;
+    r.point.shear.gamma_dot = 1;
     r.steady["nu"] = {0.8, 0.001, 100, 4};
+    r.steady["p_over_gd2"] = {kTarget + pz * kErr, kErr, 100, 4};
     r.feedback_clamped_steps = clamped;
-    r.nu_drift_z = drift;
+    r.nu_drift = {drift_z * 0.001, 0.001, 100, 4};
+    r.nu_drift_z = drift_z;
     r.pressure_z = pz;
     return r;
   };
   std::vector<measure::ReplicaValues> values;
   auto point = [&](std::vector<app::ShearPointResult> runs) { return app::combine_shear_replicas(std::move(runs), values); };
   EXPECT_EQ(app::distrust_reason(point({run(1, 0, 0.5, 1), run(2, 0, -1, -2), run(3, 0, 1, 0)})), "");
-  const app::ShearPointResult clamped = point({run(1, 0, 0.5, 1), run(2, 12, 0, -3.5), run(3, 0, 1, 0)});
+  // The offsets' mean, -1/3 of one error, in the combined error max(within, scatter) / sqrt(3).
+  const app::ShearPointResult clamped = point({run(1, 0, 0.5, 1), run(2, 12, 0, -2), run(3, 0, 1, 0)});
   EXPECT_EQ(clamped.feedback_clamped_steps, 12);
-  EXPECT_EQ(clamped.pressure_z, -3.5);
+  EXPECT_NEAR(clamped.pressure_z, (-1.0 / 3) / (std::sqrt(7.0 / 3) / std::sqrt(3.0)), 1e-9);
   EXPECT_EQ(app::distrust_reason(clamped), "");
-  const app::ShearPointResult off = point({run(1, 0, 0.5, 1), run(2, 12, 0, -4.5), run(3, 0, 1, 0)});
-  EXPECT_NE(app::distrust_reason(off).find("mean pressure off its target by -4.5 errors"), std::string::npos)
+  // One replica's pressure 6 errors off, the others on target: within the scatter.
+  EXPECT_EQ(app::distrust_reason(point({run(1, 0, 0, 0), run(2, 0, 0, 0.3), run(3, 0, 0, -6)})), "");
+  // Every replica 3 errors low: 3 sqrt(3) = 5.2 combined errors.
+  const app::ShearPointResult off = point({run(1, 0, 0.5, -3), run(2, 12, 0, -3), run(3, 0, 1, -3)});
+  EXPECT_NEAR(off.pressure_z, -3 * std::sqrt(3.0), 1e-9);
+  EXPECT_NE(app::distrust_reason(off).find("mean pressure off its target by -5.2 errors"), std::string::npos)
       << app::distrust_reason(off);
-  const app::ShearPointResult drift = point({run(1, 0, 0.5, 0), run(2, 0, 1, 0), run(3, 0, -6, 0)});
-  EXPECT_EQ(drift.nu_drift_z, -6);
+  // The quick study's mu = 0, I = 0.3 point: one replica's halves 5.9 errors
+  // apart, the others not; the combined drift is -0.8 errors.
+  const app::ShearPointResult lone = point({run(1, 0, 0.3, 0), run(2, 0, 0.7, 0), run(3, 0, -5.9, 0)});
+  EXPECT_NEAR(lone.nu_drift_z, (-4.9 / 3) / (std::sqrt(((0.3 + 1.633) * (0.3 + 1.633) + (0.7 + 1.633) * (0.7 + 1.633) +
+                                                        (-5.9 + 1.633) * (-5.9 + 1.633)) / 2) / std::sqrt(3.0)), 1e-3);
+  EXPECT_EQ(app::distrust_reason(lone), "");
+  // Every replica compressing through its window (the run-layer test's 5.7 errors, three times).
+  const app::ShearPointResult drift = point({run(1, 0, 5.7, 0), run(2, 0, 5.2, 0), run(3, 0, 6.1, 0)});
+  EXPECT_NEAR(drift.nu_drift_z, 5.667 * std::sqrt(3.0), 1e-2);
   EXPECT_NE(app::distrust_reason(drift).find("drifting"), std::string::npos);
 }

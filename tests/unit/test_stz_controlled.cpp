@@ -25,9 +25,9 @@ app::ShearPointResult point(double s, double s_err, double y, double y_err, doub
   app::ShearPointResult r;
   r.point.nu = 0.8;
   if (I > 0) r.point.shear.pressure = app::pressure_at_inertial_number(I, r.point.shear.gamma_dot, r.point.material.mean_diameter());
-  r.steady["sigma_over_p"] = {s, s_err};
-  r.steady["gd_over_sqrtT"] = {y, y_err};
-  r.steady["nu"] = {0.8, 0.001};
+  r.steady["sigma_over_p"] = {s, s_err, 100, 4};
+  r.steady["gd_over_sqrtT"] = {y, y_err, 100, 4};
+  r.steady["nu"] = {0.8, 0.001, 100, 4};
   return r;
 }
 
