@@ -43,6 +43,14 @@ void write_prediction(app::FigureOutput& out, io::H5Writer& h5, const std::strin
   h5.attr(g, "sigma_over_p_on_curve_at_lowest_rate", p.s_on_curve_at_lowest);
   h5.attr(g, "lowest_rate_fixed", p.lowest_rate_fixed);
   h5.attr(g, "lowest_rate_controlled", p.lowest_rate_controlled);
+  h5.attr(g, "s_star", p.s_star);
+  h5.attr(g, "s_star_err", p.s_star_err);
+  if (!p.on_edge) {
+    h5.attr(g, "s_star_lo95", p.s_star_lo95);
+    h5.attr(g, "s_star_hi95", p.s_star_hi95);
+    h5.attr(g, "delta_chi2_no_yield", p.delta_chi2_no_yield);
+  }
+  h5.attr(g, "no_yield_allowed95", p.no_yield_allowed95 ? 1 : 0);
   h5.attr(g, "verdict", verdict);
   io::write_table(out.file("prediction_" + tag + ".dat"),
                   {"I", "nu", "sigma_over_p", "sigma_over_p_err", "gd_over_sqrtT", "gd_over_sqrtT_err", "residual",

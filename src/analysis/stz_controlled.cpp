@@ -93,9 +93,14 @@ StzControlledPrediction predict_controlled(const StzShearAnalysis& shear, const 
   p.s_star = shear.fit.s_star;
   p.s_star_err = shear.fit.s_star_err;
   p.inv_zeta = shear.fit.inv_zeta;
-  p.inv_zeta_lo95 = p.at_boundary ? 0.0 : shear.fit.interval95.inv_zeta.lo;
-  p.inv_zeta_hi95 = p.at_boundary ? shear.fit.inv_zeta_upper95 : shear.fit.interval95.inv_zeta.hi;
-  p.no_yield_allowed95 = p.at_boundary || !(p.inv_zeta_lo95 > 0);
+  const theory::StzProfileIntervals& iv = shear.fit.interval95;
+  p.inv_zeta_lo95 = p.at_boundary ? 0.0 : iv.inv_zeta.lo;
+  p.inv_zeta_hi95 = p.at_boundary ? shear.fit.inv_zeta_upper95 : iv.inv_zeta.hi;
+  p.inv_zeta_open_at_0 = !p.at_boundary && iv.inv_zeta.lo_end == theory::StzIntervalEnd::open;
+  p.s_star_lo95 = p.at_boundary ? 0.0 : std::tan(iv.theta_star.lo);
+  p.s_star_hi95 = p.at_boundary ? shear.fit.s_star_upper95 : std::tan(iv.theta_star.hi);
+  p.delta_chi2_no_yield = shear.fit.chi2_no_yield - shear.fit.profile_chi2_min;
+  p.no_yield_allowed95 = p.at_boundary || !(p.delta_chi2_no_yield > iv.delta_chi2);
   return p;
 }
 
@@ -138,13 +143,15 @@ std::string yield_stress_verdict(const StzControlledPrediction& p) {
                   "(1/zeta = 0 is its best value; 1/zeta <= %.3g at 95%%)",
                   p.fixed_points, p.fixed_chi2, p.fixed_dof, p.fixed_p_value, p.inv_zeta_hi95);
   } else {
+    // The yield is judged on s*, not on 1/zeta: 1/zeta -> 0 along the edge keeps a finite s* (StzControlledPrediction).
+    const char* edge = p.inv_zeta_open_at_0 ? ", reaching 0 only along the edge kappa -> 0, whose yield is finite" : "";
     std::snprintf(fit, sizeof fit,
                   "the STZ fit to the %zu fixed-volume points (chi2/dof = %.3g/%d, p = %.2g) has its best 1/zeta = "
-                  "%.3g, a yield stress s* = %.3g(%.2g), and its 95%% interval [%.3g, %.3g] %s",
-                  p.fixed_points, p.fixed_chi2, p.fixed_dof, p.fixed_p_value, p.inv_zeta, p.s_star, p.s_star_err,
-                  p.inv_zeta_lo95, p.inv_zeta_hi95,
-                  p.no_yield_allowed95 ? "reaches 1/zeta = 0: no yield stress is allowed as well"
-                                       : "excludes 1/zeta = 0: a yield stress at 95%");
+                  "%.3g (95%% interval [%.3g, %.3g]%s) and a yield stress s* = %.3g(%.2g), 95%% interval [%.3g, "
+                  "%.3g]; the member with no yield stress (1/zeta = 0) lies %.3g above its chi2 minimum: %s",
+                  p.fixed_points, p.fixed_chi2, p.fixed_dof, p.fixed_p_value, p.inv_zeta, p.inv_zeta_lo95,
+                  p.inv_zeta_hi95, edge, p.s_star, p.s_star_err, p.s_star_lo95, p.s_star_hi95, p.delta_chi2_no_yield,
+                  p.no_yield_allowed95 ? "no yield stress is allowed as well" : "a yield stress at 95%");
   }
   const bool misses = p.p_value < kPredictionMinPValue;
   const bool below = p.lowest_rate_controlled < p.lowest_rate_fixed;

@@ -48,11 +48,15 @@ struct StzControlledPrediction {
   // p-value, and the largest |residual| with its I.
   double chi2 = 0, p_value = 0, worst_residual = 0, worst_I = 0;
   // The curve's yield stress: s* (0 on the boundary 1/zeta = 0, or the edge
-  // with b = 0) with its error. The STZ fit also has 1/zeta with its 95%
-  // profile-likelihood interval (on the boundary [0, upper limit]) and
-  // whether that interval reaches 1/zeta = 0 (no yield stress allowed at 95%).
-  bool at_boundary = false, no_yield_allowed95 = false;
+  // with b = 0) with its error. The STZ fit also has 1/zeta and s* with
+  // their 95% profile-likelihood intervals (on the boundary [0, upper
+  // limit]; inv_zeta_open_at_0: 1/zeta -> 0 is inside only along the edge
+  // kappa -> 0, whose yield is finite) and how far the member with no yield
+  // stress (1/zeta = 0 itself) lies above the minimum; within 3.841 no
+  // yield stress is allowed at 95%. The edge allows none only at b = 0.
+  bool at_boundary = false, no_yield_allowed95 = false, inv_zeta_open_at_0 = false;
   double s_star = 0, s_star_err = 0, inv_zeta = 0, inv_zeta_lo95 = 0, inv_zeta_hi95 = 0;
+  double s_star_lo95 = 0, s_star_hi95 = 0, delta_chi2_no_yield = 0;
   // The lowest gd/sqrt(T) of the fixed-volume points and of the controlled
   // ones, sigma/p (with error) at the lowest controlled one and the curve's
   // sigma/p at its rate.

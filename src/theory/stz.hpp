@@ -136,6 +136,12 @@ struct StzFit {
   // c >= 0 is profile_chi2_min.
   double profile_chi2_min = 0;
   StzProfileIntervals interval68, interval95;
+  // The surface's minimum at c = 0, the member with no yield stress
+  // (y = A sinh(kappa s)); profile_chi2_min on the boundary. Not the c -> 0+
+  // limit: along kappa -> 0, A -> infinity the profile of c stays low with
+  // a finite yield (theory/stz_linear_limit.hpp), so an interval of c open
+  // at 0 does not allow s* = 0; this does, within 3.841 of the minimum.
+  double chi2_no_yield = 0;
   double chi2 = 0;        // sum (y - f(s))^2 / sigma_eff^2 at the solution
   int dof = 0;            // points - 3 (boundary: points - 2)
   double p_value = 0;     // P(chi2_dof >= chi2): the chance of a worse fit if the model and the errors are right

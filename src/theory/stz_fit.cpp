@@ -290,6 +290,7 @@ void set_limits(StzFit& fit, const StzData& d, const Solution& free) {
   const double c_ref = fit.at_boundary() ? 0.0 : free.p.c;
   const StzProfilePoint best = S.at(StzProfiled::inv_zeta, c_ref);
   fit.profile_chi2_min = best.chi2;
+  fit.chi2_no_yield = c_ref > 0 ? S.at(StzProfiled::inv_zeta, 0.0).chi2 : best.chi2;
   // First bracket: the linear (1.645 sigma) estimate of the limit above the reference.
   const double c_step = std::max(fit.inv_zeta_free_err, 1e-6);
   const StzInterval up = stz_profile_interval(S, best, StzProfiled::inv_zeta, 1.645 * c_step, {kDeltaChi2Upper95})[0];
