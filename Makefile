@@ -75,7 +75,7 @@ pressure-precision: build
 	bench/pressure_precision.sh $(BUILD)
 
 # Error bars against replicas (not in `make test`): every replica of a calibration study
-# (studies/calibration/, CALIBRATION: its file name, e.g. quick, quick_long, paper), run or read
+# (studies/calibration/, CALIBRATION: its file name, e.g. quick, quick_long, quick_pressure, paper), run or read
 # from the cache, and the ratios of their scatter to the reported errors:
 # bench/results/calibration_<CALIBRATION>.txt (docs/errors.md).
 CALIBRATION ?= quick

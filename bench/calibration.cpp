@@ -1,6 +1,6 @@
 // Calibration of the error bars against replicas (make calibration,
 // docs/errors.md): every replica of every sweep point of a calibration
-// study (studies/calibration/), run (costliest first, over --threads) or
+// study (studies/calibration/; density, pressure-controlled and angle sweeps), run (costliest first, over --threads) or
 // read from the cache, and for each quantity the ratio of the replicas'
 // scatter to the errors reported, for one run and for points of --group
 // replicas, with each within-run error method of analysis/error_estimates.hpp:
@@ -20,6 +20,7 @@
 #include "analysis/calibration.hpp"
 #include "analysis/steady_series.hpp"
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "cli/cli.hpp"
 #include "io/progress.hpp"
 #include "run/parallel_points.hpp"
@@ -28,32 +29,39 @@
 #include "store/replicas.hpp"
 #include "store/shear_sweep.hpp"
 #include "study/cross_geometry_sweeps.hpp"
+#include "study/pressure_sweeps.hpp"
 #include "study/presets.hpp"
 
 using namespace cdrheo;
 
 namespace {
 
-// One replica to read: a shear or an incline point, and the sample (point) it belongs to.
+// One replica to read: a shear or an incline point, and the sample (point)
+// it belongs to; its quantities are named kind:quantity (shear, pressure, incline).
 struct Task {
   bool incline = false;
   app::ShearPoint shear;
   app::InclinePoint slope;
-  std::string point;
+  std::string point, kind;
 };
 
-std::vector<Task> tasks_of(const app::CrossGeometrySettings& s) {
+std::vector<Task> tasks_of(const app::CrossGeometrySettings& s, const app::PressureSweepSettings& ps) {
   std::vector<Task> t;
   char name[96];
   for (const auto& f : s.incline.frictions)
     for (const app::InclinePoint& p : app::replica_tasks(app::angle_sweep(s.incline, f.mu), s.incline.replicas)) {
       std::snprintf(name, sizeof name, "incline:H=%g:theta=%g:mu=%g", p.pile.H_D, p.incline.theta_deg, p.incline.mu);
-      t.push_back({true, {}, p, name});
+      t.push_back({true, {}, p, name, "incline"});
     }
   for (const auto& f : s.shear.frictions)
     for (const app::ShearPoint& p : app::replica_tasks(app::density_sweep(s.shear, f.mu), s.shear.replicas)) {
       std::snprintf(name, sizeof name, "shear:N=%zu:nu=%g:mu=%g", p.n, p.nu, p.shear.mu);
-      t.push_back({false, p, {}, name});
+      t.push_back({false, p, {}, name, "shear"});
+    }
+  for (const auto& f : ps.frictions)
+    for (const app::ShearPoint& p : app::replica_tasks(app::pressure_sweep(ps, f.mu), ps.replicas)) {
+      std::snprintf(name, sizeof name, "pressure:N=%zu:I=%g:mu=%g", p.n, app::prescribed_inertial_number(p), p.shear.mu);
+      t.push_back({false, p, {}, name, "pressure"});
     }
   return t;
 }
@@ -93,10 +101,12 @@ Reading read(const Task& t, const std::string& cache) {
     app::run_or_load_point(t.shear, cache, true, r);
     if (!app::distrust_reason(r).empty()) return out;
     series = app::shear_steady_series(r);
-    for (const auto& q : app::calibrated_shear_quantities()) out.mean["shear:" + q] = r.steady.at(q).mean;
+    const bool pressure = pressure_controlled(t.shear.shear);
+    for (const auto& q : pressure ? app::calibrated_pressure_quantities() : app::calibrated_shear_quantities())
+      out.mean[t.kind + ":" + q] = r.steady.at(q).mean;
   }
   for (const auto& [q, x] : series)
-    for (app::ErrorMethod m : app::error_methods()) out.error[(t.incline ? "incline:" : "shear:") + q][m] = app::error_estimate(m, x);
+    for (app::ErrorMethod m : app::error_methods()) out.error[t.kind + ":" + q][m] = app::error_estimate(m, x);
   out.usable = true;
   return out;
 }
@@ -118,6 +128,10 @@ int main(int argc, char** argv) {
     cli.parse();
     app::finish_cross_geometry_options(common, s);
     const std::string study = app::study_of(common).name;
+    app::PressureSweepSettings ps;  // the study's pressure-controlled sweeps (none unless it gives inertial numbers)
+    app::apply_pressure_sweep_preset(app::study_of(common), ps, "");
+    ps.base.seed = common.seed;
+    if (s.replicas_given) ps.replicas = s.shear.replicas;
     if (table.empty()) table = "bench/results/calibration_" + study + ".txt";
     // Opened before the runs: an unwritable path fails at once.
     const std::string stem = table.substr(0, table.rfind(".txt"));
@@ -125,11 +139,12 @@ int main(int argc, char** argv) {
     if (!out || !points || !raw) throw Error("cannot write the tables '" + table + "' and " + stem + "_*.txt");
 
     // Refused before any run: the grouped ratio needs two groups per point.
-    for (const int r : {s.shear.frictions.empty() ? 0 : s.shear.replicas, s.incline.frictions.empty() ? 0 : s.incline.replicas})
+    for (const int r : {s.shear.frictions.empty() ? 0 : s.shear.replicas, s.incline.frictions.empty() ? 0 : s.incline.replicas,
+                        ps.frictions.empty() ? 0 : ps.replicas})
       if (r > 0 && r < 2 * group)
         throw Error("--group " + std::to_string(group) + " needs at least " + std::to_string(2 * group) +
                     " replicas per point, the study gives " + std::to_string(r) + " (--replicas)");
-    const std::vector<Task> tasks = tasks_of(s);
+    const std::vector<Task> tasks = tasks_of(s, ps);
     const std::vector<std::size_t> order = costliest_first(tasks);
     std::vector<Reading> readings(tasks.size());
     std::vector<std::string> failed(tasks.size());
@@ -148,7 +163,12 @@ int main(int argc, char** argv) {
         });
     // One sample per point and quantity, over its usable replicas.
     std::vector<app::ReplicaSample> samples;
-    std::vector<std::string> header = {"calibration of the error bars, study " + study + ": " + app::describe_inputs(s)};
+    std::string inputs = app::describe_inputs(s);
+    if (!ps.frictions.empty())
+      inputs += "; controlled: N=" + std::to_string(ps.base.n) + " strain=" + fmt("%g", ps.base.strain) +
+                " avg_from=" + fmt("%g", ps.base.avg_from) + " " + app::pressure_sweep_text(ps) +
+                " replicas=" + std::to_string(ps.replicas);
+    std::vector<std::string> header = {"calibration of the error bars, study " + study + ": " + inputs};
     for (std::size_t k = 0; k < tasks.size();) {
       std::size_t end = k, usable = 0;
       std::map<std::string, app::ReplicaSample> by_q;

@@ -108,9 +108,20 @@ TEST(Calibration, SteadySeriesGiveTheStoredSteadyValues) {
   pt.sample_every = 2;
   const app::ShearPointResult r = app::run_shear_point(pt, "test", true);
   const auto series = app::shear_steady_series(r);
+  EXPECT_EQ(series.count("nu"), 0u);  // the volume is held
   for (const auto& q : app::calibrated_shear_quantities()) {
     const measure::MeanError me = measure::batch_means(series.at(q));
     EXPECT_EQ(me.mean, r.steady.at(q).mean) << q;
     EXPECT_EQ(me.error, r.steady.at(q).error) << q;
+  }
+  // Under pressure control the packing fraction is a steady value too.
+  pt.shear.pressure = 40;
+  pt.shear.pressure_hold_strain = 0.02;
+  const app::ShearPointResult c = app::run_shear_point(pt, "test", true);
+  const auto controlled = app::shear_steady_series(c);
+  for (const auto& q : app::calibrated_pressure_quantities()) {
+    const measure::MeanError me = measure::batch_means(controlled.at(q));
+    EXPECT_EQ(me.mean, c.steady.at(q).mean) << q;
+    EXPECT_EQ(me.error, c.steady.at(q).error) << q;
   }
 }
