@@ -111,6 +111,23 @@ Reading read(const Task& t, const std::string& cache) {
   return out;
 }
 
+// The study's pressure-controlled sweeps (none unless it gives inertial
+// numbers), with the seed and a --replicas given for the other sweeps.
+app::PressureSweepSettings pressure_sweeps(const app::CommonOptions& common, const app::CrossGeometrySettings& s) {
+  app::PressureSweepSettings ps;
+  app::apply_pressure_sweep_preset(app::study_of(common), ps, "");
+  ps.base.seed = common.seed;
+  if (s.replicas_given) ps.replicas = s.shear.replicas;
+  return ps;
+}
+
+std::string describe_pressure_sweeps(const app::PressureSweepSettings& ps) {
+  if (ps.frictions.empty()) return "";
+  return "; controlled: N=" + std::to_string(ps.base.n) + " strain=" + fmt("%g", ps.base.strain) +
+         " avg_from=" + fmt("%g", ps.base.avg_from) + " " + app::pressure_sweep_text(ps) +
+         " replicas=" + std::to_string(ps.replicas);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -128,10 +145,7 @@ int main(int argc, char** argv) {
     cli.parse();
     app::finish_cross_geometry_options(common, s);
     const std::string study = app::study_of(common).name;
-    app::PressureSweepSettings ps;  // the study's pressure-controlled sweeps (none unless it gives inertial numbers)
-    app::apply_pressure_sweep_preset(app::study_of(common), ps, "");
-    ps.base.seed = common.seed;
-    if (s.replicas_given) ps.replicas = s.shear.replicas;
+    const app::PressureSweepSettings ps = pressure_sweeps(common, s);
     if (table.empty()) table = "bench/results/calibration_" + study + ".txt";
     // Opened before the runs: an unwritable path fails at once.
     const std::string stem = table.substr(0, table.rfind(".txt"));
@@ -163,12 +177,8 @@ int main(int argc, char** argv) {
         });
     // One sample per point and quantity, over its usable replicas.
     std::vector<app::ReplicaSample> samples;
-    std::string inputs = app::describe_inputs(s);
-    if (!ps.frictions.empty())
-      inputs += "; controlled: N=" + std::to_string(ps.base.n) + " strain=" + fmt("%g", ps.base.strain) +
-                " avg_from=" + fmt("%g", ps.base.avg_from) + " " + app::pressure_sweep_text(ps) +
-                " replicas=" + std::to_string(ps.replicas);
-    std::vector<std::string> header = {"calibration of the error bars, study " + study + ": " + inputs};
+    std::vector<std::string> header = {"calibration of the error bars, study " + study + ": " + app::describe_inputs(s) +
+                                       describe_pressure_sweeps(ps)};
     for (std::size_t k = 0; k < tasks.size();) {
       std::size_t end = k, usable = 0;
       std::map<std::string, app::ReplicaSample> by_q;
