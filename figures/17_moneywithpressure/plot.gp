@@ -9,8 +9,10 @@
 # kappa -> 0, gd/sqrt(T) = a s - b/s.
 # Columns: stz_shear: 2/3 sigma/p, 4/5 gd/sqrt(T); curve: 1 sigma/p,
 # 2 gd/sqrt(T); prediction: 3/4 sigma/p, 5/6 gd/sqrt(T), 7 residual; fit
-# and edge_fit: read by name (inv_zeta, its 95% interval, at_boundary,
-# chi2, dof; s_star).
+# and edge_fit: read by name (s_star, the 95% interval of the repose angle
+# theta* = atan(s*), at_boundary, s_star_upper95, chi2, dof). The legend
+# gives s* and its interval, not 1/zeta's: 1/zeta -> 0 along the edge
+# keeps a finite yield (docs/conventions.md).
 # Called by the driver: gnuplot -e "datadir='...'; outstem='...'" plot.gp
 tags = system("ls '".datadir."' | sed -n 's/^stz_shear_\\(mu.*\\)[.]dat$/\\1/p' | sort -t u -k2 -g")
 n = words(tags)
@@ -25,9 +27,10 @@ on_edge(i) = has_file(tab('edge_fit', i))
 fitval(i, name) = real(system("awk '/^# mu /{for(k=2;k<=NF;k++) if($k==\"".name."\") c=k-1} !/^#/&&NF{print $c; exit}' '".tab(on_edge(i) ? 'edge_fit' : 'fit', i)."'"))
 edgetitle(i) = sprintf('μ = %s: STZ fit has no minimum; its edge κ → 0, γ̇/√T = a s − b/s, s* = %.3f, χ²/dof %.1f/%d', \
   mu(i), fitval(i, 's_star'), fitval(i, 'chi2'), fitval(i, 'dof'))
-stztitle(i) = sprintf('μ = %s: STZ fit to fixed volume, 1/ζ = %.3f, 95%%: [%.3f, %.3f], χ²/dof %.1f/%d', \
-  mu(i), fitval(i, 'inv_zeta'), fitval(i, 'inv_zeta_lo95'), \
-  (fitval(i, 'at_boundary') > 0.5 ? fitval(i, 'inv_zeta_upper95') : fitval(i, 'inv_zeta_hi95')), fitval(i, 'chi2'), fitval(i, 'dof'))
+tand(x) = tan(x * pi / 180)
+stztitle(i) = sprintf('μ = %s: STZ fit to fixed volume, yield s* = %.3f, 95%%: [%.3f, %.3f], χ²/dof %.1f/%d', \
+  mu(i), fitval(i, 's_star'), (fitval(i, 'at_boundary') > 0.5 ? 0 : tand(fitval(i, 'theta_deg_lo95'))), \
+  (fitval(i, 'at_boundary') > 0.5 ? fitval(i, 's_star_upper95') : tand(fitval(i, 'theta_deg_hi95'))), fitval(i, 'chi2'), fitval(i, 'dof'))
 fittitle(i) = on_edge(i) ? edgetitle(i) : stztitle(i)
 # The curve of friction i: solid for the STZ fit, dashed for the edge.
 do for [i=1:n] { eval sprintf("set linetype %d lw 2 lc rgb '%s' dt %d", 20 + i, col(i), on_edge(i) ? 2 : 1) }
