@@ -42,12 +42,16 @@ ShearPointResult load_point(const std::string& path) {
   return r;
 }
 
+ShearPointResult load_point(const std::string& path, const ShearPoint& pt) {
+  ShearPointResult r = load_point(path);
+  r.point.start_from = pt.start_from;  // not in the file: the key names it
+  return r;
+}
+
 std::optional<ShearPointResult> load_cached(const std::string& path, const ShearPoint& pt) {
   if (!cache_key_matches(path, point_key(pt))) return std::nullopt;
   try {
-    ShearPointResult r = load_point(path);
-    r.point.start_from = pt.start_from;  // the key matched, so it is this start (not in the file)
-    return r;
+    return load_point(path, pt);
   } catch (const Error& e) {
     std::fprintf(stderr, "warning: ignoring unreadable cache file: %s\n", e.what());
     return std::nullopt;

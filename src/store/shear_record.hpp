@@ -32,6 +32,9 @@ void save_point(const std::string& path, const ShearPointResult& r);
 
 // Reads a point file back; throws cdrheo::Error naming the file on failure.
 ShearPointResult load_point(const std::string& path);
+// The same for the file of point pt, whose key it holds: with pt's
+// start_from (a continued point's predecessor, named by the key, not stored).
+ShearPointResult load_point(const std::string& path, const ShearPoint& pt);
 
 // The cached result if `path` exists and holds exactly this key; nullopt if
 // absent, stale (other key) or unreadable (a warning is printed: it is redone).

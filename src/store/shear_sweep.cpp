@@ -30,10 +30,7 @@ bool run_or_load_point(const ShearPoint& pt, const std::string& cache_dir, bool 
   const std::string path = point_file(cache_dir, pt);
   return load_or_compute(
       path, point_key(pt),
-      [&] {
-        out = load_point(path);
-        out.point.start_from = pt.start_from;  // the key matched, so it is this start (not in the file)
-      },
+      [&] { out = load_point(path, pt); },
       [&] {
         const std::string label = point_label(pt);
         // A killed sweep resumes each point from its checkpoint beside the cache file.
