@@ -101,8 +101,15 @@ double prescribed_inertial_number(const ShearPoint& pt) {
   return pt.shear.gamma_dot * pt.material.mean_diameter() * std::sqrt(kGrainDensity / pt.shear.pressure);
 }
 
-double pressure_z(const ShearPoint& pt, const measure::MeanError& p_over_gd2) {
-  return (p_over_gd2.mean - pt.shear.pressure / (pt.shear.gamma_dot * pt.shear.gamma_dot)) / p_over_gd2.error;
+double nu_drift_z(const ShearPointResult& r) {
+  return pressure_controlled(r.point.shear) ? r.nu_drift.mean / r.nu_drift.error : 0.0;
+}
+
+double pressure_z(const ShearPointResult& r) {
+  if (!pressure_controlled(r.point.shear)) return 0.0;
+  const ShearPoint& pt = r.point;
+  const measure::MeanError& p = r.steady.at("p_over_gd2");
+  return (p.mean - pt.shear.pressure / (pt.shear.gamma_dot * pt.shear.gamma_dot)) / p.error;
 }
 
 double pressure_at_inertial_number(double I, double gamma_dot, double mean_diameter) {
@@ -141,13 +148,13 @@ std::string distrust_reason(const ShearPointResult& r) {
   // A point sits at its inertial number when its mean pressure is the
   // target's; steps off the feedback's linear part (scene/simple_shear.hpp)
   // are harmless when they leave that mean in place.
-  if (std::abs(r.pressure_z) > kMaxPressureZ)
-    return "mean pressure off its target by " + fmt("%.2g", r.pressure_z) +
+  if (const double z = pressure_z(r); std::abs(z) > kMaxPressureZ)
+    return "mean pressure off its target by " + fmt("%.2g", z) +
            " errors, the feedback off its linear part on " + std::to_string(r.feedback_clamped_steps) +
            " steps of the window (the pressure had not settled, or comes in bursts)";
   // The cell still moving: the window began before the feedback settled.
-  if (std::abs(r.nu_drift_z) > kMaxDriftZ)
-    return "packing fraction drifting over the window (halves differ by " + fmt("%.2g", r.nu_drift_z) +
+  if (const double z = nu_drift_z(r); std::abs(z) > kMaxDriftZ)
+    return "packing fraction drifting over the window (halves differ by " + fmt("%.2g", z) +
            " errors): the pressure feedback had not settled; start the window later";
   if (!r.window_short) return solver;
   return "window of " + fmt("%.3g", (r.window_to - r.window_from) / r.relaxation_strain) +
@@ -299,8 +306,6 @@ void steady_averages(ShearPointResult& r) {
     const measure::MeanError a = steady_between(s.strain, s.nu, r.window_from, mid);
     const measure::MeanError b = steady_between(s.strain, s.nu, mid, r.window_to);
     r.nu_drift = {b.mean - a.mean, std::hypot(a.error, b.error), a.n + b.n, std::max(a.block_size, b.block_size)};
-    r.nu_drift_z = r.nu_drift.mean / r.nu_drift.error;
-    r.pressure_z = pressure_z(pt, r.steady["p_over_gd2"]);
   }
   r.relaxation_strain =
       energy_relaxation_strain(s, window_packing_fraction(pt, s, r.window_from, r.window_to), r.window_from, r.window_to);

@@ -67,19 +67,18 @@ struct ShearPointResult {
   double stress_closure = 0;      // (int sigma gd A dt - dissipated - dKE) / int sigma gd A dt (and the p dA work)
   std::int64_t feedback_clamped_steps = 0;  // pressure control: window steps off the feedback's linear part
   // Pressure control (0 at fixed volume): nu of the window's second half
-  // minus its first, with the halves' errors combined, and that in errors;
-  // the window's mean p / gd^2 minus the target, in its error.
+  // minus its first, with the halves' errors combined (nu_drift_z below).
   measure::MeanError nu_drift{0, 0, 0, 0};
-  double nu_drift_z = 0;
-  double pressure_z = 0;
   double wall_seconds = 0, packing_seconds = 0;
   double cpu_seconds = 0;          // process CPU (all threads) of the run after the packing
   std::vector<Snapshot> snapshots;
 };
 
-// The window's mean p / gd^2 minus the target's, in the mean's error
-// (ShearPointResult::pressure_z).
-double pressure_z(const ShearPoint& pt, const measure::MeanError& p_over_gd2);
+// Pressure control (0 at fixed volume), from the record's own values, so a
+// point of replicas gets its combination's: the drift of nu in its error,
+// and the window's mean p / gd^2 minus the target's in the mean's error.
+double nu_drift_z(const ShearPointResult& r);
+double pressure_z(const ShearPointResult& r);
 
 // Whether the solver kept up over the run (run/solver_trust.hpp) and the
 // window held the relaxation strains asked for. Returns "" when trusted, else

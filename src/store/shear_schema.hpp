@@ -64,8 +64,8 @@ void shear_point_fields(A&& a, R& r) {
   a.field("diagnostics/stress_closure", r.stress_closure);
   a.field("diagnostics/feedback_clamped_steps", r.feedback_clamped_steps);
   mean_error_fields(a.at("diagnostics"), "nu_drift", r.nu_drift);
-  a.field("diagnostics/nu_drift_z", r.nu_drift_z);
-  a.field("diagnostics/pressure_z", r.pressure_z);
+  a.derived("diagnostics/nu_drift_z", [&] { return nu_drift_z(r); });
+  a.derived("diagnostics/pressure_z", [&] { return pressure_z(r); });
 }
 
 // The cache file: the key (checked by load_cached before reading), the

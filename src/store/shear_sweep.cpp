@@ -77,15 +77,12 @@ ShearPointResult combine_shear_replicas(std::vector<ShearPointResult> runs,
     out.packing_seconds += r.packing_seconds;
   }
   out.relaxation_strain = sE;
-  if (pressure_controlled(out.point.shear)) {
-    // The drift and the pressure's offset of the point's mean, in its
-    // replica-combined error: one replica's slow mode, seen as a drift of its
-    // own, is scatter the point's error carries; a drift every replica
-    // shares is a window that began too early (docs/pressure_shear.md).
-    out.nu_drift = measure::combine_replicas(drifts).value;
-    out.nu_drift_z = out.nu_drift.mean / out.nu_drift.error;
-    out.pressure_z = pressure_z(out.point, out.steady.at("p_over_gd2"));
-  }
+  // The drift of nu combined like the steady values, so the point's drift
+  // and pressure offset (nu_drift_z, pressure_z) are in its combined error:
+  // one replica's slow mode, seen as a drift of its own, is scatter the
+  // point's error carries; a drift every replica shares is a window that
+  // began too early (docs/pressure_shear.md).
+  if (pressure_controlled(out.point.shear)) out.nu_drift = measure::combine_replicas(drifts).value;
   return out;
 }
 

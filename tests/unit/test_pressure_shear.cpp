@@ -248,8 +248,8 @@ TEST(PressureShear, UnsettledWindowIsDistrusted) {
   pt.shear.tol = 1e-3;
   pt.shear.pressure = 850;
   const auto r = cdrheo::app::run_shear_point(pt, "unsettled", true);
-  std::printf("[measured] nu drift over the window: %.3g errors, mean nu %.4f\n", r.nu_drift_z, r.steady.at("nu").mean);
-  EXPECT_GT(r.nu_drift_z, 3.0);
+  std::printf("[measured] nu drift over the window: %.3g errors, mean nu %.4f\n", cdrheo::app::nu_drift_z(r), r.steady.at("nu").mean);
+  EXPECT_GT(cdrheo::app::nu_drift_z(r), 3.0);
   EXPECT_NE(cdrheo::app::distrust_reason(r).find("had not settled"), std::string::npos)
       << cdrheo::app::distrust_reason(r);
 }
@@ -270,8 +270,8 @@ TEST(PressureShear, MeanPressureOffTheTargetIsDistrusted) {
   const auto r = cdrheo::app::run_shear_point(pt, "too slow", true);
   const auto& p = r.steady.at("p_over_gd2");
   std::printf("[measured] mean p / target %.3g, off it by %.3g errors; nu %.4f\n",
-              p.mean * pt.shear.gamma_dot * pt.shear.gamma_dot / pt.shear.pressure, r.pressure_z, r.steady.at("nu").mean);
-  EXPECT_LT(r.pressure_z, -4.0);
+              p.mean * pt.shear.gamma_dot * pt.shear.gamma_dot / pt.shear.pressure, cdrheo::app::pressure_z(r), r.steady.at("nu").mean);
+  EXPECT_LT(cdrheo::app::pressure_z(r), -4.0);
   EXPECT_NE(cdrheo::app::distrust_reason(r).find("mean pressure off its target"), std::string::npos)
       << cdrheo::app::distrust_reason(r);
 }

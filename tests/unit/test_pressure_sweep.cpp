@@ -75,8 +75,8 @@ TEST(PressureSweep, ReplicasShareADriftOrAnOffsetToDistrustThePoint) {
     r.steady["p_over_gd2"] = {kTarget + pz * kErr, kErr, 100, 4};
     r.feedback_clamped_steps = clamped;
     r.nu_drift = {drift_z * 0.001, 0.001, 100, 4};
-    r.nu_drift_z = drift_z;
-    r.pressure_z = pz;
+    EXPECT_NEAR(app::nu_drift_z(r), drift_z, 1e-12);
+    EXPECT_NEAR(app::pressure_z(r), pz, 1e-12);
     return r;
   };
   std::vector<measure::ReplicaValues> values;
@@ -85,23 +85,23 @@ TEST(PressureSweep, ReplicasShareADriftOrAnOffsetToDistrustThePoint) {
   // The offsets' mean, -1/3 of one error, in the combined error max(within, scatter) / sqrt(3).
   const app::ShearPointResult clamped = point({run(1, 0, 0.5, 1), run(2, 12, 0, -2), run(3, 0, 1, 0)});
   EXPECT_EQ(clamped.feedback_clamped_steps, 12);
-  EXPECT_NEAR(clamped.pressure_z, (-1.0 / 3) / (std::sqrt(7.0 / 3) / std::sqrt(3.0)), 1e-9);
+  EXPECT_NEAR(app::pressure_z(clamped), (-1.0 / 3) / (std::sqrt(7.0 / 3) / std::sqrt(3.0)), 1e-9);
   EXPECT_EQ(app::distrust_reason(clamped), "");
   // One replica's pressure 6 errors off, the others on target: within the scatter.
   EXPECT_EQ(app::distrust_reason(point({run(1, 0, 0, 0), run(2, 0, 0, 0.3), run(3, 0, 0, -6)})), "");
   // Every replica 3 errors low: 3 sqrt(3) = 5.2 combined errors.
   const app::ShearPointResult off = point({run(1, 0, 0.5, -3), run(2, 12, 0, -3), run(3, 0, 1, -3)});
-  EXPECT_NEAR(off.pressure_z, -3 * std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(app::pressure_z(off), -3 * std::sqrt(3.0), 1e-9);
   EXPECT_NE(app::distrust_reason(off).find("mean pressure off its target by -5.2 errors"), std::string::npos)
       << app::distrust_reason(off);
   // The quick study's mu = 0, I = 0.3 point: one replica's halves 5.9 errors
   // apart, the others not; the combined drift is -0.8 errors.
   const app::ShearPointResult lone = point({run(1, 0, 0.3, 0), run(2, 0, 0.7, 0), run(3, 0, -5.9, 0)});
-  EXPECT_NEAR(lone.nu_drift_z, (-4.9 / 3) / (std::sqrt(((0.3 + 1.633) * (0.3 + 1.633) + (0.7 + 1.633) * (0.7 + 1.633) +
+  EXPECT_NEAR(app::nu_drift_z(lone), (-4.9 / 3) / (std::sqrt(((0.3 + 1.633) * (0.3 + 1.633) + (0.7 + 1.633) * (0.7 + 1.633) +
                                                         (-5.9 + 1.633) * (-5.9 + 1.633)) / 2) / std::sqrt(3.0)), 1e-3);
   EXPECT_EQ(app::distrust_reason(lone), "");
   // Every replica compressing through its window (the run-layer test's 5.7 errors, three times).
   const app::ShearPointResult drift = point({run(1, 0, 5.7, 0), run(2, 0, 5.2, 0), run(3, 0, 6.1, 0)});
-  EXPECT_NEAR(drift.nu_drift_z, 5.667 * std::sqrt(3.0), 1e-2);
+  EXPECT_NEAR(app::nu_drift_z(drift), 5.667 * std::sqrt(3.0), 1e-2);
   EXPECT_NE(app::distrust_reason(drift).find("drifting"), std::string::npos);
 }

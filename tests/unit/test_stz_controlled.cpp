@@ -28,6 +28,8 @@ app::ShearPointResult point(double s, double s_err, double y, double y_err, doub
   r.steady["sigma_over_p"] = {s, s_err, 100, 4};
   r.steady["gd_over_sqrtT"] = {y, y_err, 100, 4};
   r.steady["nu"] = {0.8, 0.001, 100, 4};
+  // A controlled run's mean pressure on its target (gamma_dot = 1).
+  if (I > 0) r.steady["p_over_gd2"] = {r.point.shear.pressure, 0.01 * r.point.shear.pressure, 100, 4};
   return r;
 }
 
